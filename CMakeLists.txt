@@ -1,0 +1,33 @@
+cmake_minimum_required(VERSION 3.18)
+project(mpswedge LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
+
+find_package(MPI REQUIRED COMPONENTS C CXX)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(PETSC REQUIRED IMPORTED_TARGET PETSc)
+pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5-openmpi)
+find_path(METIS_INCLUDE_DIR metis.h REQUIRED)
+find_library(METIS_LIBRARY metis REQUIRED)
+
+# The library holds the whole solver; the executable and the tests link it.
+file(GLOB MPSWEDGE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
+list(REMOVE_ITEM MPSWEDGE_SOURCES ${CMAKE_SOURCE_DIR}/src/main.cpp)
+add_library(mpswedge_lib ${MPSWEDGE_SOURCES})
+target_include_directories(mpswedge_lib PUBLIC ${CMAKE_SOURCE_DIR}/include ${METIS_INCLUDE_DIR})
+target_link_libraries(mpswedge_lib PUBLIC PkgConfig::PETSC PkgConfig::HDF5 ${METIS_LIBRARY} MPI::MPI_CXX MPI::MPI_C)
+target_compile_definitions(mpswedge_lib PUBLIC MPSWEDGE_CASES_DIR="${CMAKE_SOURCE_DIR}/cases")
+target_compile_options(mpswedge_lib PRIVATE -Wall -Wextra)
+
+add_executable(mpswedge src/main.cpp)
+target_link_libraries(mpswedge PRIVATE mpswedge_lib)
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,27 @@
+// The modified MPS kernel of MLParticle-SJTU and the lattice constants derived from it
+// (method.md: "Kernel", "Operators"). All lattice sums are over a square lattice of
+// spacing l0, which is what every scene starts from.
+#pragma once
+
+namespace mpswedge {
+
+// W(r) = re / (0.85 r + 0.15 re) - 1 for 0 <= r < re, 0 otherwise. Finite at r = 0.
+inline double kernel(double r, double re) {
+  return r < re ? re / (0.85 * r + 0.15 * re) - 1.0 : 0.0;
+}
+
+// Constants of the initial lattice, computed once per run from the spacing and radii.
+struct LatticeConstants {
+  double l0 = 0;       // initial spacing (dp)
+  double re_n = 0;     // radius for number density, gradient, divergence, surface test
+  double re_lap = 0;   // radius for the Laplacian
+  double n0 = 0;       // number density of an interior particle (radius re_n)
+  double n0_lap = 0;   // number density with radius re_lap (normalises the Laplacian)
+  double lambda = 0;   // Laplacian correction, radius re_lap
+  double f0 = 0;       // |F| of a particle on a flat surface of the lattice (radius re_n)
+};
+
+// Sums over the neighbours of one lattice point; re_n_factor and re_lap_factor are in units of l0.
+LatticeConstants latticeConstants(double l0, double re_n_factor, double re_lap_factor);
+
+}  // namespace mpswedge

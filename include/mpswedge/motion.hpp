@@ -1,0 +1,30 @@
+// Time integration of the semi-implicit MPS step: the explicit prediction (viscosity,
+// gravity, prescribed rigid motion of the wedge), the collision model, and the pressure
+// correction of velocities and positions.
+#pragma once
+
+#include "mpswedge/kernel.hpp"
+#include "mpswedge/neighbours.hpp"
+#include "mpswedge/params.hpp"
+#include "mpswedge/particles.hpp"
+
+#include <vector>
+
+namespace mpswedge {
+
+// u* = u + dt (nu lap u + g), r* = r + dt u* for fluid; the wedge moves at (0, -V).
+// `nb` may be the previous step's list: viscosity is weak and pairs that moved apart have W = 0.
+void predict(ParticleStore &s, const NeighbourList &nb, const LatticeConstants &c, const Params &p,
+             std::vector<double> &work_x, std::vector<double> &work_y);
+
+// Koshizuka's collision model: fluid pairs closer than collision_distance * dp that approach
+// each other lose the approaching part of their relative velocity (restitution e); a wall
+// is of infinite mass. Each particle applies its own share, so owners need no ghost writes.
+// Returns the number of collisions on this rank.
+std::size_t collide(ParticleStore &s, const NeighbourList &nb, const Params &p);
+
+// u = u* - dt/rho <grad P>, r = r* - dt^2/rho <grad P> for fluid particles.
+void correct(ParticleStore &s, const NeighbourList &nb, const LatticeConstants &c, const Params &p,
+             std::vector<double> &gx, std::vector<double> &gy);
+
+}  // namespace mpswedge

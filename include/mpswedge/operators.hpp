@@ -1,0 +1,43 @@
+// The MPS particle operators (method.md, "Operators"), evaluated on owned particles from
+// owned and ghost neighbours. Each takes the neighbour list of the largest radius and its
+// own radius; pairs beyond that radius have W = 0 and are skipped.
+#pragma once
+
+#include "mpswedge/kernel.hpp"
+#include "mpswedge/neighbours.hpp"
+#include "mpswedge/particles.hpp"
+
+#include <vector>
+
+namespace mpswedge {
+
+// n_i = sum_j W(r_ij, re) over every neighbour (fluid, wall and dummy): writes s.n.
+void numberDensity(ParticleStore &s, const NeighbourList &nb, double re);
+
+// Free surface (Zhang, Wan & Hino): n < beta_low n0, or n < beta n0 and |F| > alpha |F|^0.
+// Needs s.n. Dummies are never surface; writes s.surface.
+struct SurfaceCriteria {
+  double beta_low = 0.8, beta = 0.97, alpha = 0.9;
+};
+void detectSurface(ParticleStore &s, const NeighbourList &nb, const LatticeConstants &c,
+                   const SurfaceCriteria &crit);
+
+// |<F>_i|, the neighbour-asymmetry measure, for one owned particle.
+double asymmetry(const ParticleStore &s, const NeighbourList &nb, std::size_t i, const LatticeConstants &c);
+
+// <grad P>_i = D/n0 sum_j (P_j + P_i)/|r_ij|^2 (r_j - r_i) W(r_ij) over fluid and wall neighbours.
+void pressureGradient(const ParticleStore &s, const NeighbourList &nb, const LatticeConstants &c,
+                      const std::vector<double> &P, std::vector<double> &gx, std::vector<double> &gy);
+
+// <lap phi>_i = 2D/(n0 lambda) sum_j (phi_j - phi_i) W(r_ij), radius re_lap, every neighbour.
+// n0 here is the lattice number density at radius re_lap, so that the operator is exact on
+// quadratic fields of the initial lattice.
+void laplacian(const ParticleStore &s, const NeighbourList &nb, const LatticeConstants &c,
+               const std::vector<double> &phi, std::vector<double> &out);
+
+// <div u>_i = D/n0 sum_j (u_j - u_i).(r_j - r_i)/|r_ij|^2 W(r_ij), radius re_n, every neighbour
+// (walls and dummies move with their body).
+void velocityDivergence(const ParticleStore &s, const NeighbourList &nb, const LatticeConstants &c,
+                        std::vector<double> &out);
+
+}  // namespace mpswedge

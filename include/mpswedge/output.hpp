@@ -1,0 +1,49 @@
+// Run outputs: force.csv written row by row on rank 0 (flushed, so a killed run keeps every
+// finished row), and summary.json written whole under a temporary name and renamed, so it
+// is either absent or complete.
+#pragma once
+
+#include "mpswedge/petsc_compat.hpp"
+
+#include <cstdio>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace mpswedge {
+
+// Creates the directory and its parents on rank 0; collective, fails with a clear message.
+PetscErrorCode makeOutputDir(MPI_Comm comm, const std::string &dir);
+
+class ForceLog {
+ public:
+  ForceLog() = default;
+  ForceLog(const ForceLog &) = delete;
+  ForceLog &operator=(const ForceLog &) = delete;
+  ~ForceLog();
+  PetscErrorCode open(MPI_Comm comm, const std::string &path, const std::string &header);
+  PetscErrorCode row(const std::vector<double> &values, int integer_columns_from);
+  PetscErrorCode close();
+
+ private:
+  FILE *f_ = nullptr;
+  int rows_ = 0;
+};
+
+// A flat JSON object built in order; numbers that are not finite become null.
+class JsonObject {
+ public:
+  void add(const std::string &key, double value);
+  void add(const std::string &key, long value);
+  void add(const std::string &key, const std::string &value);
+  void addRaw(const std::string &key, const std::string &json);
+  std::string str() const;
+
+ private:
+  std::vector<std::pair<std::string, std::string>> items_;
+};
+
+// Writes text to path atomically (path.tmp, then rename) on rank 0.
+PetscErrorCode writeFileAtomic(MPI_Comm comm, const std::string &path, const std::string &text);
+
+}  // namespace mpswedge

@@ -1,0 +1,64 @@
+// Every parameter of a run. Values come from the case file, overridden by the command
+// line; processOptions() reads them all once, between PetscOptionsBegin/End, so that
+// -help lists every one with its value, and checks each against its allowed range.
+#pragma once
+
+#include "mpswedge/petsc_compat.hpp"
+
+#include <string>
+
+namespace mpswedge {
+
+enum class SceneType { Wedge, Hydrostatic, DamBreak };
+enum class Placement { Lattice, Conforming };
+
+struct Params {
+  std::string case_name;   // name of the case (file stem)
+  std::string case_path;   // case file actually read
+  SceneType scene = SceneType::Wedge;
+
+  // Tank and water (m). The tank's inner bottom-left corner is the origin.
+  double tank_length = 3.0, tank_height = 1.5;
+  double water_depth = 1.0, water_length = 0;  // water_length 0: the whole tank
+  int wall_layers = 1, dummy_layers = 2;
+
+  // Discretisation.
+  double dp = 0.005, dt = 0.0002, t_end = 0.15;
+  double re_density = 2.1, re_laplacian = 4.0;  // in units of dp
+
+  // Physics.
+  double rho = 1000, nu = 1e-6, gravity = 9.81;
+
+  // Wedge: keel at the still water line at t = 0, moving down at constant velocity.
+  double velocity = 1.0, deadrise = 30, wedge_breadth = 0, wedge_height = 0, wedge_x = -1;
+  Placement placement = Placement::Conforming;
+
+  // Pressure Poisson equation and stabilisation.
+  double ppe_gamma = 0.01;
+  double surface_alpha = 0.9, surface_beta = 0.97, surface_beta_low = 0.8;
+  PetscBool clamp_negative_pressure = PETSC_TRUE;
+  double collision_distance = 0.5, collision_restitution = 0.2;  // distance in units of dp
+  double cfl_max = 0.25;
+
+  // Force fit window, in units of Wagner's t_sep.
+  double window_start = 0.2, window_end = 0.9;
+
+  // Output.
+  std::string output_dir;
+  PetscInt progress_interval = 0;  // steps between progress lines; 0: about 20 lines per run
+
+  // Derived by processOptions.
+  double tanb() const;
+  double wedgeHalfBreadth() const;  // B / 2
+  double wedgeHeightValue() const;  // H
+  double tSeparation() const;       // Wagner's t_sep = (B/2) / (k V)
+};
+
+// Loads -case (a name in cases/ or a path) into the options database without overriding
+// what the command line gave, then reads and checks every option. Collective.
+PetscErrorCode processOptions(MPI_Comm comm, Params &p);
+
+// Stops with an error naming every option that was given but never used (misspelt ones).
+PetscErrorCode checkUnusedOptions(MPI_Comm comm, const Params &p);
+
+}  // namespace mpswedge

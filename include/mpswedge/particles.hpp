@@ -1,0 +1,55 @@
+// The particle store: structure of arrays, owned particles first, then ghost copies of
+// particles owned by other ranks (filled by the halo exchange). Operators write only the
+// owned entries; they read owned and ghost entries alike.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+namespace mpswedge {
+
+enum class Kind : int { Fluid = 0, Wall = 1, Dummy = 2 };
+
+// Which solid a wall or dummy particle belongs to.
+enum class Body : int { None = -1, Tank = 0, Wedge = 1 };
+
+struct ParticleStore {
+  std::vector<std::int64_t> id;  // global, unique, stable for the whole run
+  std::vector<int> kind;         // Kind
+  std::vector<int> body;         // Body
+  std::vector<double> x, y;      // position
+  std::vector<double> u, v;      // velocity
+  std::vector<double> p;         // pressure
+  std::vector<double> n;         // number density (radius re_n)
+  std::vector<double> nx, ny;    // walls: unit normal pointing out of the solid into the water
+  std::vector<double> ds;        // walls: length of solid surface the particle stands for
+  std::vector<char> surface;     // free-surface flag (P = 0 imposed)
+  std::size_t owned = 0;         // entries [0, owned) are owned, [owned, size()) ghosts
+
+  std::size_t size() const { return id.size(); }
+
+  void add(std::int64_t pid, Kind k, Body b, double px, double py, double pnx = 0, double pny = 0,
+           double pds = 0) {
+    id.push_back(pid);
+    kind.push_back(static_cast<int>(k));
+    body.push_back(static_cast<int>(b));
+    x.push_back(px);
+    y.push_back(py);
+    u.push_back(0);
+    v.push_back(0);
+    p.push_back(0);
+    n.push_back(0);
+    nx.push_back(pnx);
+    ny.push_back(pny);
+    ds.push_back(pds);
+    surface.push_back(0);
+  }
+
+  bool isFluid(std::size_t i) const { return kind[i] == static_cast<int>(Kind::Fluid); }
+  bool isWall(std::size_t i) const { return kind[i] == static_cast<int>(Kind::Wall); }
+  bool isDummy(std::size_t i) const { return kind[i] == static_cast<int>(Kind::Dummy); }
+  // Fluid and first-kind wall particles carry a pressure unknown; dummies do not.
+  bool inPressureSystem(std::size_t i) const { return !isDummy(i); }
+};
+
+}  // namespace mpswedge

@@ -1,0 +1,58 @@
+// The pressure Poisson equation: one MATMPIAIJ over the fluid and first-kind wall particles
+// not on the free surface (P = 0 there), assembled straight into CSR from the neighbour
+// list (so preallocation is exact), solved with KSP under the options prefix "ppe_"
+// (default CG + BoomerAMG). The matrix is -<lap>, symmetric positive definite.
+#pragma once
+
+#include "mpswedge/kernel.hpp"
+#include "mpswedge/neighbours.hpp"
+#include "mpswedge/params.hpp"
+#include "mpswedge/particles.hpp"
+
+#include <petscksp.h>
+
+#include <vector>
+
+namespace mpswedge {
+
+struct PressureSolveStats {
+  PetscInt iterations = 0;
+  PetscInt unknowns = 0;       // global
+  PetscReal residual = 0;
+};
+
+class PressureSolver {
+ public:
+  PressureSolver() = default;
+  PressureSolver(const PressureSolver &) = delete;
+  PressureSolver &operator=(const PressureSolver &) = delete;
+  ~PressureSolver();
+
+  // Creates the KSP and reads the -ppe_ options (so misspelt ones are caught at start-up).
+  PetscErrorCode setup(MPI_Comm comm);
+
+  // Global row of every owned unknown (fluid or wall, not surface), -1 elsewhere; entries
+  // for ghosts are left -1 for the halo exchange to fill from their owners. Collective.
+  PetscErrorCode numberUnknowns(const ParticleStore &s, std::vector<PetscInt> &global_row);
+
+  // Assembles -<lap P> = -source over the unknowns; `source` has one entry per owned
+  // particle, `global_row` one per stored particle (owned and ghost).
+  PetscErrorCode assemble(const ParticleStore &s, const NeighbourList &nb, const LatticeConstants &c,
+                          const std::vector<double> &source, const std::vector<PetscInt> &global_row);
+
+  // Solves from the current s.p as initial guess and writes s.p for owned particles (0 on
+  // surface and dummy particles). Ghost entries of s.p must be refreshed by the caller.
+  PetscErrorCode solve(ParticleStore &s, PressureSolveStats &stats);
+
+  KSP ksp() const { return ksp_; }
+
+ private:
+  MPI_Comm comm_ = MPI_COMM_NULL;
+  KSP ksp_ = nullptr;
+  Mat A_ = nullptr;
+  Vec b_ = nullptr, x_ = nullptr;
+  PetscInt first_row_ = 0;
+  PetscInt nlocal_ = 0;
+};
+
+}  // namespace mpswedge

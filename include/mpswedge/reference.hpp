@@ -1,0 +1,24 @@
+// Analytic reference models for constant-velocity wedge entry (docs/references.md): each
+// gives the force coefficient C = F / (rho V^3 t) for a deadrise angle in degrees.
+#pragma once
+
+namespace mpswedge::reference {
+
+double vonKarman(double deadrise_deg);  // pi / tan^2 b
+double wagner(double deadrise_deg);     // pi^3 / (4 tan^2 b)
+double mlm(double deadrise_deg);        // modified Logvinovich model (Korobkin 2004)
+double wagnerK(double deadrise_deg);    // k = pi / (2 tan b), wetted half-width c = k V t
+double wagnerPeakCp(double deadrise_deg);  // Cp_max = k^2
+
+// Exact similarity solution (tabulated at 30, 40, 45 and 60 deg); NaN at other angles.
+double exactSimilarity(double deadrise_deg);
+double exactSimilarityUncertainty(double deadrise_deg);
+// The paper's Table 1 (MPS column, with gravity), at 30, 45 and 60 deg; NaN elsewhere.
+double paperMps(double deadrise_deg);
+
+// Wagner's time for the wetted half-width to reach the knuckle at half-breadth B/2.
+double separationTime(double half_breadth, double deadrise_deg, double velocity);
+// Hydrostatic part of F / (rho V^3 t) at time t: g t / (V tan b).
+double hydrostaticPart(double deadrise_deg, double gravity, double velocity, double t);
+
+}  // namespace mpswedge::reference

@@ -1,0 +1,21 @@
+// The scene builder: a tank (first-kind wall particles with dummy layers behind them), a
+// water block, and for wedge scenes a wedge with either particle placement of the paper.
+// Geometric surfaces sit half a spacing outside the particle rows, so the still water line
+// (water_depth) and the wedge outline (keel at the water line at t = 0) are where the
+// volumes the particles stand for meet.
+#pragma once
+
+#include "mpswedge/params.hpp"
+#include "mpswedge/particles.hpp"
+
+namespace mpswedge {
+
+// Appends the whole scene, with ids 0..N-1 in a fixed order, to `all` (owned = size).
+void buildScene(const Params &p, ParticleStore &all);
+
+// The parts, exposed for tests.
+void addTank(const Params &p, ParticleStore &s);
+void addWaterBlock(const Params &p, ParticleStore &s);
+void addWedge(const Params &p, ParticleStore &s);
+
+}  // namespace mpswedge

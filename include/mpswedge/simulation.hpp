@@ -1,0 +1,69 @@
+// The program as one class whose run() reads as the algorithm: set up the scene, then per
+// step predict, search neighbours, detect the surface, assemble and solve the PPE, correct,
+// and record loads; finally fit the force and write the summary.
+#pragma once
+
+#include "mpswedge/force.hpp"
+#include "mpswedge/kernel.hpp"
+#include "mpswedge/neighbours.hpp"
+#include "mpswedge/output.hpp"
+#include "mpswedge/params.hpp"
+#include "mpswedge/particles.hpp"
+#include "mpswedge/ppe.hpp"
+
+#include <string>
+#include <vector>
+
+namespace mpswedge {
+
+struct RunSummary {
+  long particles = 0, steps = 0;
+  double wall_seconds = 0, ppe_iterations_mean = 0;
+  ForceFit fit;
+  double bottom_pressure = 0;  // time mean over the last quarter of the run
+  double front = 0;            // surge front at the end
+};
+
+class Simulation {
+ public:
+  explicit Simulation(MPI_Comm comm) : comm_(comm) {}
+
+  // Reads the options (case file first), checks them and builds the scene. Returns with
+  // help_only set when -help was given: nothing is run then.
+  PetscErrorCode setup();
+  PetscErrorCode run();  // setup() + every step + finish()
+  PetscErrorCode step();
+  PetscErrorCode finish();
+
+  bool helpOnly() const { return help_only_; }
+  const Params &params() const { return p_; }
+  const LatticeConstants &lattice() const { return c_; }
+  const ParticleStore &particles() const { return s_; }
+  const RunSummary &summary() const { return summary_; }
+  const std::vector<double> &times() const { return t_hist_; }
+  const std::vector<double> &forces() const { return f_hist_; }
+  const std::vector<double> &bottomPressures() const { return pb_hist_; }
+
+ private:
+  PetscErrorCode searchNeighbours();
+  PetscErrorCode progress(double elapsed);
+  PetscErrorCode writeSummary();
+
+  MPI_Comm comm_;
+  Params p_;
+  LatticeConstants c_;
+  ParticleStore s_;
+  NeighbourList nb_;  // radius re_lap, at the predicted positions of the latest step
+  PressureSolver ppe_;
+  ForceLog force_log_;
+  RunSummary summary_;
+  bool help_only_ = false;
+  PetscInt step_ = 0, nsteps_ = 0;
+  double t_ = 0, wall_start_ = 0;
+  long ppe_its_total_ = 0;
+  std::vector<double> t_hist_, f_hist_, pb_hist_;
+  std::vector<double> work_a_, work_b_, source_;
+  std::vector<PetscInt> global_row_;
+};
+
+}  // namespace mpswedge

@@ -1,0 +1,68 @@
+#include "mpswedge/force.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace mpswedge {
+
+PetscErrorCode computeLoads(MPI_Comm comm, const ParticleStore &s, double tank_length, Loads &loads) {
+  PetscFunctionBeginUser;
+  double sums[3] = {0, 0, 0};  // fy, bottom pressure sum, bottom count
+  double extremes[2] = {-std::numeric_limits<double>::max(), -std::numeric_limits<double>::max()};
+  for (std::size_t i = 0; i < s.owned; ++i) {
+    if (s.isWall(i) && s.body[i] == static_cast<int>(Body::Wedge)) sums[0] -= s.p[i] * s.ds[i] * s.ny[i];
+    if (s.isWall(i) && s.body[i] == static_cast<int>(Body::Tank) && s.ny[i] > 0.5 &&
+        std::fabs(s.x[i] - 0.5 * tank_length) < 0.25 * tank_length) {
+      sums[1] += s.p[i];
+      sums[2] += 1;
+    }
+    if (s.isFluid(i)) {
+      extremes[0] = std::max(extremes[0], s.x[i]);
+      extremes[1] = std::max(extremes[1], -s.y[i]);
+    }
+  }
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, sums, 3, MPI_DOUBLE, MPI_SUM, comm));
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, extremes, 2, MPI_DOUBLE, MPI_MAX, comm));
+  loads.fy = sums[0];
+  loads.p_bottom = sums[2] > 0 ? sums[1] / sums[2] : 0;
+  loads.front = extremes[0];
+  loads.fluid_ymin = -extremes[1];
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+ForceFit fitForce(const std::vector<double> &t, const std::vector<double> &F, double rho, double V,
+                  double t0, double t1) {
+  ForceFit fit;
+  const double scale = rho * V * V * V;
+  double s_raw = 0, t2 = 0, t3 = 0, t4 = 0, ft = 0, ft2 = 0;
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    if (t[k] <= 0 || t[k] < t0 || t[k] > t1) continue;
+    s_raw += F[k] / (scale * t[k]);
+    t2 += t[k] * t[k];
+    t3 += t[k] * t[k] * t[k];
+    t4 += t[k] * t[k] * t[k] * t[k];
+    ft += F[k] * t[k];
+    ft2 += F[k] * t[k] * t[k];
+    ++fit.samples;
+  }
+  if (fit.samples < 3) {
+    fit.raw = fit.coefficient = fit.oscillation = std::numeric_limits<double>::quiet_NaN();
+    return fit;
+  }
+  fit.raw = s_raw / fit.samples;
+  // Normal equations of min sum (F - a t - b t^2)^2.
+  const double det = t2 * t4 - t3 * t3;
+  const double a = (ft * t4 - ft2 * t3) / det, b = (t2 * ft2 - t3 * ft) / det;
+  fit.coefficient = a / scale;
+  fit.quadratic = b / scale;
+  double var = 0;
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    if (t[k] <= 0 || t[k] < t0 || t[k] > t1) continue;
+    const double d = F[k] / (scale * t[k]) - (a + b * t[k]) / scale;
+    var += d * d;
+  }
+  fit.oscillation = std::sqrt(var / fit.samples) / std::fabs(fit.coefficient);
+  return fit;
+}
+
+}  // namespace mpswedge

@@ -1,0 +1,82 @@
+#include "mpswedge/motion.hpp"
+
+#include "mpswedge/operators.hpp"
+
+#include <cmath>
+
+namespace mpswedge {
+
+void predict(ParticleStore &s, const NeighbourList &nb, const LatticeConstants &c, const Params &p,
+             std::vector<double> &lap_u, std::vector<double> &lap_v) {
+  const double dt = p.dt;
+  const bool viscous = p.nu > 0;  // no viscosity work when nu = 0
+  if (viscous) {
+    laplacian(s, nb, c, s.u, lap_u);
+    laplacian(s, nb, c, s.v, lap_v);
+  }
+  const double wedge_v = p.scene == SceneType::Wedge ? -p.velocity : 0.0;
+  for (std::size_t i = 0; i < s.owned; ++i) {
+    if (s.isFluid(i)) {
+      double ax = 0, ay = -p.gravity;
+      if (viscous) {
+        ax += p.nu * lap_u[i];
+        ay += p.nu * lap_v[i];
+      }
+      s.u[i] += dt * ax;
+      s.v[i] += dt * ay;
+      s.x[i] += dt * s.u[i];
+      s.y[i] += dt * s.v[i];
+    } else if (s.body[i] == static_cast<int>(Body::Wedge)) {
+      s.u[i] = 0;
+      s.v[i] = wedge_v;
+      s.y[i] += dt * wedge_v;
+    }
+  }
+}
+
+std::size_t collide(ParticleStore &s, const NeighbourList &nb, const Params &p) {
+  if (p.collision_distance <= 0) return 0;
+  const double dcol = p.collision_distance * p.dp, d2 = dcol * dcol, e = p.collision_restitution;
+  std::vector<double> du(s.owned, 0), dv(s.owned, 0);
+  std::size_t hits = 0;
+  for (std::size_t i = 0; i < s.owned; ++i) {
+    if (!s.isFluid(i)) continue;
+    for (std::size_t k = nb.begin(i); k < nb.end(i); ++k) {
+      const std::size_t j = nb.index[k];
+      if (s.isDummy(j)) continue;
+      const double dx = s.x[j] - s.x[i], dy = s.y[j] - s.y[i], r2 = dx * dx + dy * dy;
+      if (r2 >= d2 || r2 == 0) continue;
+      const double r = std::sqrt(r2), ex = dx / r, ey = dy / r;
+      const double vn = (s.u[i] - s.u[j]) * ex + (s.v[i] - s.v[j]) * ey;  // > 0: approaching
+      if (vn <= 0) continue;
+      const double share = s.isFluid(j) ? 0.5 : 1.0;  // equal masses, or an immovable wall
+      du[i] -= share * (1 + e) * vn * ex;
+      dv[i] -= share * (1 + e) * vn * ey;
+      ++hits;
+    }
+  }
+  for (std::size_t i = 0; i < s.owned; ++i) {
+    if (du[i] == 0 && dv[i] == 0) continue;
+    s.u[i] += du[i];
+    s.v[i] += dv[i];
+    s.x[i] += p.dt * du[i];
+    s.y[i] += p.dt * dv[i];
+  }
+  return hits;
+}
+
+void correct(ParticleStore &s, const NeighbourList &nb, const LatticeConstants &c, const Params &p,
+             std::vector<double> &gx, std::vector<double> &gy) {
+  pressureGradient(s, nb, c, s.p, gx, gy);
+  const double k = p.dt / p.rho;
+  for (std::size_t i = 0; i < s.owned; ++i) {
+    if (!s.isFluid(i)) continue;
+    const double du = -k * gx[i], dv = -k * gy[i];
+    s.u[i] += du;
+    s.v[i] += dv;
+    s.x[i] += p.dt * du;
+    s.y[i] += p.dt * dv;
+  }
+}
+
+}  // namespace mpswedge

@@ -1,0 +1,104 @@
+#include "mpswedge/operators.hpp"
+
+#include <cmath>
+
+namespace mpswedge {
+
+namespace {
+constexpr double kDim = 2.0;
+}
+
+void numberDensity(ParticleStore &s, const NeighbourList &nb, double re) {
+  const double re2 = re * re;
+  for (std::size_t i = 0; i < s.owned; ++i) {
+    double sum = 0;
+    for (std::size_t k = nb.begin(i); k < nb.end(i); ++k) {
+      const std::size_t j = nb.index[k];
+      const double dx = s.x[j] - s.x[i], dy = s.y[j] - s.y[i], r2 = dx * dx + dy * dy;
+      if (r2 < re2) sum += kernel(std::sqrt(r2), re);
+    }
+    s.n[i] = sum;
+  }
+}
+
+double asymmetry(const ParticleStore &s, const NeighbourList &nb, std::size_t i, const LatticeConstants &c) {
+  const double re2 = c.re_n * c.re_n;
+  double fx = 0, fy = 0;
+  for (std::size_t k = nb.begin(i); k < nb.end(i); ++k) {
+    const std::size_t j = nb.index[k];
+    const double dx = s.x[i] - s.x[j], dy = s.y[i] - s.y[j], r2 = dx * dx + dy * dy;
+    if (r2 >= re2 || r2 == 0) continue;
+    const double r = std::sqrt(r2), w = kernel(r, c.re_n) / r;
+    fx += dx * w;
+    fy += dy * w;
+  }
+  return kDim / c.n0 * std::hypot(fx, fy);
+}
+
+void detectSurface(ParticleStore &s, const NeighbourList &nb, const LatticeConstants &c,
+                   const SurfaceCriteria &crit) {
+  for (std::size_t i = 0; i < s.owned; ++i) {
+    char surf = 0;
+    if (!s.isDummy(i)) {
+      if (s.n[i] < crit.beta_low * c.n0)
+        surf = 1;
+      else if (s.n[i] < crit.beta * c.n0)  // only then is the |F| sum worth computing
+        surf = asymmetry(s, nb, i, c) > crit.alpha * c.f0;
+    }
+    s.surface[i] = surf;
+  }
+}
+
+void pressureGradient(const ParticleStore &s, const NeighbourList &nb, const LatticeConstants &c,
+                      const std::vector<double> &P, std::vector<double> &gx, std::vector<double> &gy) {
+  const double re2 = c.re_n * c.re_n, coef = kDim / c.n0;
+  gx.assign(s.owned, 0);
+  gy.assign(s.owned, 0);
+  for (std::size_t i = 0; i < s.owned; ++i) {
+    double sx = 0, sy = 0;
+    for (std::size_t k = nb.begin(i); k < nb.end(i); ++k) {
+      const std::size_t j = nb.index[k];
+      if (s.isDummy(j)) continue;  // dummies carry no pressure
+      const double dx = s.x[j] - s.x[i], dy = s.y[j] - s.y[i], r2 = dx * dx + dy * dy;
+      if (r2 >= re2 || r2 == 0) continue;
+      const double w = (P[j] + P[i]) / r2 * kernel(std::sqrt(r2), c.re_n);
+      sx += dx * w;
+      sy += dy * w;
+    }
+    gx[i] = coef * sx;
+    gy[i] = coef * sy;
+  }
+}
+
+void laplacian(const ParticleStore &s, const NeighbourList &nb, const LatticeConstants &c,
+               const std::vector<double> &phi, std::vector<double> &out) {
+  const double re2 = c.re_lap * c.re_lap, coef = 2.0 * kDim / (c.n0_lap * c.lambda);
+  out.assign(s.owned, 0);
+  for (std::size_t i = 0; i < s.owned; ++i) {
+    double sum = 0;
+    for (std::size_t k = nb.begin(i); k < nb.end(i); ++k) {
+      const std::size_t j = nb.index[k];
+      const double dx = s.x[j] - s.x[i], dy = s.y[j] - s.y[i], r2 = dx * dx + dy * dy;
+      if (r2 < re2) sum += (phi[j] - phi[i]) * kernel(std::sqrt(r2), c.re_lap);
+    }
+    out[i] = coef * sum;
+  }
+}
+
+void velocityDivergence(const ParticleStore &s, const NeighbourList &nb, const LatticeConstants &c,
+                        std::vector<double> &out) {
+  const double re2 = c.re_n * c.re_n, coef = kDim / c.n0;
+  out.assign(s.owned, 0);
+  for (std::size_t i = 0; i < s.owned; ++i) {
+    double sum = 0;
+    for (std::size_t k = nb.begin(i); k < nb.end(i); ++k) {
+      const std::size_t j = nb.index[k];
+      const double dx = s.x[j] - s.x[i], dy = s.y[j] - s.y[i], r2 = dx * dx + dy * dy;
+      if (r2 >= re2 || r2 == 0) continue;
+      sum += ((s.u[j] - s.u[i]) * dx + (s.v[j] - s.v[i]) * dy) / r2 * kernel(std::sqrt(r2), c.re_n);
+    }
+    out[i] = coef * sum;
+  }
+}
+
+}  // namespace mpswedge

@@ -1,0 +1,255 @@
+// Case files and command-line options. A case file holds "key value" lines (# starts a
+// comment); each key is the name of a command-line option without its dash, and the
+// command line always wins.
+#include "mpswedge/params.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <sys/stat.h>
+#include <vector>
+
+namespace mpswedge {
+
+namespace {
+
+std::map<std::string, std::string> g_case_keys;  // key -> case file it came from
+
+bool fileExists(const std::string &path) {
+  struct stat st;
+  return stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
+}
+
+std::string casesDir() {
+  const char *env = std::getenv("MPSWEDGE_CASES");
+  return env ? env : MPSWEDGE_CASES_DIR;
+}
+
+std::string availableCases() {
+  std::string out;
+  for (const char *c : {"wedge30b", "wedge30", "wedge45", "wedge60", "hydrostatic", "dambreak"}) {
+    if (fileExists(casesDir() + "/" + c + ".case")) out += std::string(out.empty() ? "" : ", ") + c;
+  }
+  return out;
+}
+
+// Options given together on the command line replace the whole group from the case file.
+const std::vector<std::set<std::string>> kExclusiveGroups = {{"wedge_breadth", "wedge_height"}};
+
+PetscErrorCode loadCaseFile(MPI_Comm comm, Params &p) {
+  char name[PETSC_MAX_PATH_LEN] = "";
+  PetscBool given = PETSC_FALSE;
+  PetscFunctionBeginUser;
+  PetscCall(PetscOptionsGetString(NULL, NULL, "-case", name, sizeof(name), &given));
+  PetscCheck(given && name[0], comm, PETSC_ERR_USER_INPUT,
+             "-case is required: a file path or one of: %s", availableCases().c_str());
+  std::string path = name;
+  if (!fileExists(path)) path = casesDir() + "/" + std::string(name) + ".case";
+  PetscCheck(fileExists(path), comm, PETSC_ERR_USER_INPUT,
+             "-case %s: no such case file; allowed: a file path or one of: %s", name,
+             availableCases().c_str());
+  p.case_path = path;
+  std::string stem = name;
+  const auto slash = stem.find_last_of('/');
+  if (slash != std::string::npos) stem = stem.substr(slash + 1);
+  const auto dot = stem.find_last_of('.');
+  if (dot != std::string::npos && dot > 0) stem = stem.substr(0, dot);
+  p.case_name = stem;
+
+  // Every rank reads the (small) file itself: it is on a shared file system on a cluster.
+  std::ifstream in(path);
+  PetscCheck(in.good(), comm, PETSC_ERR_FILE_OPEN, "-case %s: cannot read %s", name, path.c_str());
+  std::string line;
+  int lineno = 0;
+  std::set<std::string> skip;
+  for (const auto &group : kExclusiveGroups) {
+    for (const auto &k : group) {
+      PetscBool set;
+      PetscCall(PetscOptionsHasName(NULL, NULL, ("-" + k).c_str(), &set));
+      if (set) skip.insert(group.begin(), group.end());
+    }
+  }
+  while (std::getline(in, line)) {
+    ++lineno;
+    const auto hash = line.find('#');
+    if (hash != std::string::npos) line.erase(hash);
+    std::istringstream ls(line);
+    std::string key, value, extra;
+    if (!(ls >> key)) continue;
+    PetscCheck(static_cast<bool>(ls >> value) && !(ls >> extra), comm, PETSC_ERR_USER_INPUT,
+               "%s:%d: expected 'key value', got '%s'", path.c_str(), lineno, line.c_str());
+    if (skip.count(key)) continue;
+    const std::string opt = "-" + key;
+    PetscBool set;
+    PetscCall(PetscOptionsHasName(NULL, NULL, opt.c_str(), &set));
+    if (!set) PetscCall(PetscOptionsSetValue(NULL, opt.c_str(), value.c_str()));
+    g_case_keys[key] = path;
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+}  // namespace
+
+double Params::tanb() const { return std::tan(deadrise * M_PI / 180.0); }
+double Params::wedgeHalfBreadth() const {
+  return wedge_breadth > 0 ? 0.5 * wedge_breadth : wedge_height / tanb();
+}
+double Params::wedgeHeightValue() const {
+  return wedge_height > 0 ? wedge_height : 0.5 * wedge_breadth * tanb();
+}
+double Params::tSeparation() const {
+  const double k = M_PI / (2.0 * tanb());
+  return wedgeHalfBreadth() / (k * velocity);
+}
+
+PetscErrorCode processOptions(MPI_Comm comm, Params &p) {
+  PetscBool help = PETSC_FALSE;
+  PetscFunctionBeginUser;
+  PetscCall(PetscOptionsHasHelp(NULL, &help));
+  {
+    PetscBool has_case;
+    PetscCall(PetscOptionsHasName(NULL, NULL, "-case", &has_case));
+    if (!(help && !has_case)) PetscCall(loadCaseFile(comm, p));
+  }
+  const char *scenes[] = {"wedge", "hydrostatic", "dambreak", "SceneType", "", NULL};
+  const char *placements[] = {"lattice", "conforming", "Placement", "", NULL};
+  PetscEnum scene = static_cast<PetscEnum>(p.scene), placement = static_cast<PetscEnum>(p.placement);
+  char outdir[PETSC_MAX_PATH_LEN] = "";
+  char case_name[PETSC_MAX_PATH_LEN] = "";
+
+  PetscOptionsBegin(comm, NULL, "mpswedge: MPS water entry of 2D wedges", "mpswedge");
+  PetscCall(PetscOptionsString("-case", "case: a name in cases/ or a path to a case file", "",
+                               case_name, case_name, sizeof(case_name), NULL));
+  PetscCall(PetscOptionsEnum("-scene", "scene to build", "", scenes, scene, &scene, NULL));
+  PetscCall(PetscOptionsReal("-tank_length", "tank inner length (m), > 0", "", p.tank_length, &p.tank_length, NULL));
+  PetscCall(PetscOptionsReal("-tank_height", "tank wall height (m), > 0", "", p.tank_height, &p.tank_height, NULL));
+  PetscCall(PetscOptionsReal("-water_depth", "still water depth (m), in (0, tank_height]", "", p.water_depth, &p.water_depth, NULL));
+  PetscCall(PetscOptionsReal("-water_length", "water block length from the left wall (m); 0: whole tank", "", p.water_length, &p.water_length, NULL));
+  PetscCall(PetscOptionsInt("-dummy_layers", "layers of dummy particles behind each wall, >= 2", "", p.dummy_layers, &p.dummy_layers, NULL));
+  PetscCall(PetscOptionsReal("-dp", "particle spacing l0 (m), > 0", "", p.dp, &p.dp, NULL));
+  PetscCall(PetscOptionsReal("-dt", "time step (s), 0 < dt <= stability bound", "", p.dt, &p.dt, NULL));
+  PetscCall(PetscOptionsReal("-t_end", "physical time to simulate (s), > 0", "", p.t_end, &p.t_end, NULL));
+  PetscCall(PetscOptionsReal("-re_density", "kernel radius for number density and gradient (units of dp), in [1.5, 4]", "", p.re_density, &p.re_density, NULL));
+  PetscCall(PetscOptionsReal("-re_laplacian", "kernel radius for the Laplacian (units of dp), in [re_density, 6]", "", p.re_laplacian, &p.re_laplacian, NULL));
+  PetscCall(PetscOptionsReal("-rho", "water density (kg/m^3), > 0", "", p.rho, &p.rho, NULL));
+  PetscCall(PetscOptionsReal("-nu", "kinematic viscosity (m^2/s), >= 0", "", p.nu, &p.nu, NULL));
+  PetscCall(PetscOptionsReal("-gravity", "gravitational acceleration (m/s^2), >= 0", "", p.gravity, &p.gravity, NULL));
+  PetscCall(PetscOptionsReal("-velocity", "wedge entry speed V (m/s, downwards), > 0", "", p.velocity, &p.velocity, NULL));
+  PetscCall(PetscOptionsReal("-deadrise", "wedge deadrise angle (deg), in [5, 80]", "", p.deadrise, &p.deadrise, NULL));
+  PetscCall(PetscOptionsReal("-wedge_breadth", "wedge breadth B (m); give this or -wedge_height", "", p.wedge_breadth, &p.wedge_breadth, NULL));
+  PetscCall(PetscOptionsReal("-wedge_height", "wedge height H (m); give this or -wedge_breadth", "", p.wedge_height, &p.wedge_height, NULL));
+  PetscCall(PetscOptionsReal("-wedge_x", "keel x position (m); < 0: tank centre", "", p.wedge_x, &p.wedge_x, NULL));
+  PetscCall(PetscOptionsEnum("-placement", "wedge particle placement", "", placements, placement, &placement, NULL));
+  PetscCall(PetscOptionsReal("-ppe_gamma", "weight of the number-density source in the PPE, in [0, 1]", "", p.ppe_gamma, &p.ppe_gamma, NULL));
+  PetscCall(PetscOptionsReal("-surface_alpha", "surface threshold on |F| in units of |F|^0, in (0, 2]", "", p.surface_alpha, &p.surface_alpha, NULL));
+  PetscCall(PetscOptionsReal("-surface_beta", "n/n0 below which the |F| test applies, in (0, 1]", "", p.surface_beta, &p.surface_beta, NULL));
+  PetscCall(PetscOptionsReal("-surface_beta_low", "n/n0 below which a particle is surface outright, in (0, surface_beta]", "", p.surface_beta_low, &p.surface_beta_low, NULL));
+  PetscCall(PetscOptionsBool("-clamp_negative_pressure", "set negative pressures to zero after the solve", "", p.clamp_negative_pressure, &p.clamp_negative_pressure, NULL));
+  PetscCall(PetscOptionsReal("-collision_distance", "collision model distance (units of dp), in [0, 1); 0: off", "", p.collision_distance, &p.collision_distance, NULL));
+  PetscCall(PetscOptionsReal("-collision_restitution", "collision restitution coefficient, in [0, 1]", "", p.collision_restitution, &p.collision_restitution, NULL));
+  PetscCall(PetscOptionsReal("-cfl_max", "Courant number bound for -dt, in (0, 1]", "", p.cfl_max, &p.cfl_max, NULL));
+  PetscCall(PetscOptionsReal("-window_start", "start of the force fit window (units of t_sep), in [0, window_end)", "", p.window_start, &p.window_start, NULL));
+  PetscCall(PetscOptionsReal("-window_end", "end of the force fit window (units of t_sep), in (window_start, 1.5]", "", p.window_end, &p.window_end, NULL));
+  PetscCall(PetscOptionsString("-output_dir", "output directory (default out/<case>)", "", outdir, outdir, sizeof(outdir), NULL));
+  PetscCall(PetscOptionsInt("-progress_interval", "steps between progress lines, >= 0; 0: about 20 per run", "", p.progress_interval, &p.progress_interval, NULL));
+  PetscOptionsEnd();
+  if (help) PetscFunctionReturn(PETSC_SUCCESS);
+
+  p.scene = static_cast<SceneType>(scene);
+  p.placement = static_cast<Placement>(placement);
+  p.output_dir = outdir[0] ? outdir : "out/" + p.case_name;
+  if (p.water_length <= 0) p.water_length = p.tank_length;
+
+  // Ranges: every message names the option and what is allowed.
+  PetscCheck(p.dp > 0, comm, PETSC_ERR_USER_INPUT, "-dp %g: the particle spacing must be > 0", p.dp);
+  PetscCheck(p.tank_length > 0 && p.tank_height > 0, comm, PETSC_ERR_USER_INPUT,
+             "-tank_length %g, -tank_height %g: both must be > 0", p.tank_length, p.tank_height);
+  PetscCheck(p.water_depth > 0 && p.water_depth <= p.tank_height, comm, PETSC_ERR_USER_INPUT,
+             "-water_depth %g: must be in (0, tank_height = %g]", p.water_depth, p.tank_height);
+  PetscCheck(p.water_length > 0 && p.water_length <= p.tank_length, comm, PETSC_ERR_USER_INPUT,
+             "-water_length %g: must be in (0, tank_length = %g]", p.water_length, p.tank_length);
+  PetscCheck(p.water_depth >= 4 * p.dp && p.water_length >= 4 * p.dp, comm, PETSC_ERR_USER_INPUT,
+             "-dp %g: too coarse for the water block (%g x %g m); allowed dp <= %g", p.dp,
+             p.water_length, p.water_depth, std::min(p.water_depth, p.water_length) / 4);
+  PetscCheck(p.dummy_layers >= 2 && p.dummy_layers <= 6, comm, PETSC_ERR_USER_INPUT,
+             "-dummy_layers %d: must be in [2, 6]", (int)p.dummy_layers);
+  PetscCheck(p.t_end > 0, comm, PETSC_ERR_USER_INPUT, "-t_end %g: must be > 0", p.t_end);
+  PetscCheck(p.re_density >= 1.5 && p.re_density <= 4, comm, PETSC_ERR_USER_INPUT,
+             "-re_density %g: must be in [1.5, 4]", p.re_density);
+  PetscCheck(p.re_laplacian >= p.re_density && p.re_laplacian <= 6, comm, PETSC_ERR_USER_INPUT,
+             "-re_laplacian %g: must be in [re_density = %g, 6]", p.re_laplacian, p.re_density);
+  PetscCheck(p.rho > 0, comm, PETSC_ERR_USER_INPUT, "-rho %g: must be > 0", p.rho);
+  PetscCheck(p.nu >= 0, comm, PETSC_ERR_USER_INPUT, "-nu %g: must be >= 0", p.nu);
+  PetscCheck(p.gravity >= 0, comm, PETSC_ERR_USER_INPUT, "-gravity %g: must be >= 0", p.gravity);
+  PetscCheck(p.ppe_gamma >= 0 && p.ppe_gamma <= 1, comm, PETSC_ERR_USER_INPUT,
+             "-ppe_gamma %g: must be in [0, 1]", p.ppe_gamma);
+  PetscCheck(p.surface_alpha > 0 && p.surface_alpha <= 2, comm, PETSC_ERR_USER_INPUT,
+             "-surface_alpha %g: must be in (0, 2]", p.surface_alpha);
+  PetscCheck(p.surface_beta > 0 && p.surface_beta <= 1, comm, PETSC_ERR_USER_INPUT,
+             "-surface_beta %g: must be in (0, 1]", p.surface_beta);
+  PetscCheck(p.surface_beta_low > 0 && p.surface_beta_low <= p.surface_beta, comm, PETSC_ERR_USER_INPUT,
+             "-surface_beta_low %g: must be in (0, surface_beta = %g]", p.surface_beta_low, p.surface_beta);
+  PetscCheck(p.collision_distance >= 0 && p.collision_distance < 1, comm, PETSC_ERR_USER_INPUT,
+             "-collision_distance %g: must be in [0, 1)", p.collision_distance);
+  PetscCheck(p.collision_restitution >= 0 && p.collision_restitution <= 1, comm, PETSC_ERR_USER_INPUT,
+             "-collision_restitution %g: must be in [0, 1]", p.collision_restitution);
+  PetscCheck(p.cfl_max > 0 && p.cfl_max <= 1, comm, PETSC_ERR_USER_INPUT, "-cfl_max %g: must be in (0, 1]", p.cfl_max);
+  PetscCheck(p.window_start >= 0 && p.window_start < p.window_end && p.window_end <= 1.5, comm,
+             PETSC_ERR_USER_INPUT, "-window_start %g, -window_end %g: need 0 <= start < end <= 1.5",
+             p.window_start, p.window_end);
+  PetscCheck(p.progress_interval >= 0, comm, PETSC_ERR_USER_INPUT, "-progress_interval %d: must be >= 0",
+             (int)p.progress_interval);
+
+  double u_ref = std::sqrt(2.0 * p.gravity * p.water_depth);  // free-fall speed over the depth
+  if (p.scene == SceneType::Wedge) {
+    PetscCheck(p.velocity > 0, comm, PETSC_ERR_USER_INPUT, "-velocity %g: must be > 0", p.velocity);
+    PetscCheck(p.deadrise >= 5 && p.deadrise <= 80, comm, PETSC_ERR_USER_INPUT,
+               "-deadrise %g: must be in [5, 80] degrees", p.deadrise);
+    PetscCheck((p.wedge_breadth > 0) != (p.wedge_height > 0), comm, PETSC_ERR_USER_INPUT,
+               "-wedge_breadth %g, -wedge_height %g: give exactly one of them, > 0", p.wedge_breadth,
+               p.wedge_height);
+    if (p.wedge_x < 0) p.wedge_x = 0.5 * p.water_length;
+    const double half = p.wedgeHalfBreadth();
+    PetscCheck(p.wedge_x - half > 0 && p.wedge_x + half < p.water_length, comm, PETSC_ERR_USER_INPUT,
+               "-wedge_x %g with half-breadth %g: the wedge must lie over the water, allowed "
+               "wedge_x in (%g, %g)",
+               p.wedge_x, half, half, p.water_length - half);
+    PetscCheck(half >= 3 * p.dp, comm, PETSC_ERR_USER_INPUT,
+               "-dp %g: too coarse for a wedge of half-breadth %g m; allowed dp <= %g", p.dp, half, half / 3);
+    const double keel_travel = p.velocity * p.t_end;
+    PetscCheck(keel_travel < p.water_depth - 3 * p.dp, comm, PETSC_ERR_USER_INPUT,
+               "-t_end %g: the keel would hit the tank bottom; allowed t_end < %g s", p.t_end,
+               (p.water_depth - 3 * p.dp) / p.velocity);
+    u_ref = std::max(u_ref, p.velocity);
+  }
+  const double dt_max_cfl = p.cfl_max * p.dp / std::max(u_ref, 1e-12);
+  const double dt_max_visc = p.nu > 0 ? 0.2 * p.dp * p.dp / p.nu : dt_max_cfl;
+  const double dt_max = std::min(dt_max_cfl, dt_max_visc);
+  PetscCheck(p.dt > 0 && p.dt <= dt_max, comm, PETSC_ERR_USER_INPUT,
+             "-dt %g: unstable; allowed 0 < dt <= %g s (cfl_max %g * dp / u_ref, u_ref = %g m/s; "
+             "viscous bound %g s)",
+             p.dt, dt_max, p.cfl_max, u_ref, dt_max_visc);
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode checkUnusedOptions(MPI_Comm comm, const Params &) {
+  PetscInt n;
+  char **names, **values;
+  PetscFunctionBeginUser;
+  PetscCall(PetscOptionsLeftGet(NULL, &n, &names, &values));
+  std::string bad;
+  for (PetscInt i = 0; i < n; ++i) {
+    const std::string key = names[i];
+    auto it = g_case_keys.find(key);
+    bad += "  -" + key + (it != g_case_keys.end() ? " (from case file " + it->second + ")" : "") + "\n";
+  }
+  PetscCall(PetscOptionsLeftRestore(NULL, &n, &names, &values));
+  PetscCheck(bad.empty(), comm, PETSC_ERR_USER_INPUT,
+             "unknown option(s), misspelt or not used by this scene:\n%srun with -help to list every option",
+             bad.c_str());
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+}  // namespace mpswedge

@@ -1,0 +1,127 @@
+#include "mpswedge/output.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <sstream>
+#include <sys/stat.h>
+
+namespace mpswedge {
+
+PetscErrorCode makeOutputDir(MPI_Comm comm, const std::string &dir) {
+  PetscMPIInt rank;
+  int err = 0;
+  PetscFunctionBeginUser;
+  PetscCallMPI(MPI_Comm_rank(comm, &rank));
+  if (rank == 0) {
+    std::string partial;
+    std::istringstream parts(dir);
+    std::string piece;
+    if (!dir.empty() && dir[0] == '/') partial = "/";
+    while (std::getline(parts, piece, '/')) {
+      if (piece.empty()) continue;
+      partial += piece + "/";
+      if (mkdir(partial.c_str(), 0755) != 0 && errno != EEXIST) {
+        err = errno;
+        break;
+      }
+    }
+  }
+  PetscCallMPI(MPI_Bcast(&err, 1, MPI_INT, 0, comm));
+  PetscCheck(err == 0, comm, PETSC_ERR_FILE_OPEN, "-output_dir %s: cannot create it: %s", dir.c_str(),
+             std::strerror(err));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+ForceLog::~ForceLog() {
+  if (f_) std::fclose(f_);
+}
+
+PetscErrorCode ForceLog::open(MPI_Comm comm, const std::string &path, const std::string &header) {
+  PetscMPIInt rank;
+  int ok = 1;
+  PetscFunctionBeginUser;
+  PetscCallMPI(MPI_Comm_rank(comm, &rank));
+  if (rank == 0) {
+    f_ = std::fopen(path.c_str(), "w");
+    ok = f_ != nullptr;
+    if (ok) std::fprintf(f_, "%s\n", header.c_str());
+  }
+  PetscCallMPI(MPI_Bcast(&ok, 1, MPI_INT, 0, comm));
+  PetscCheck(ok, comm, PETSC_ERR_FILE_OPEN, "cannot write %s", path.c_str());
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode ForceLog::row(const std::vector<double> &values, int integer_columns_from) {
+  PetscFunctionBeginUser;
+  if (!f_) PetscFunctionReturn(PETSC_SUCCESS);
+  std::string line;
+  char buf[64];
+  for (std::size_t k = 0; k < values.size(); ++k) {
+    if (static_cast<int>(k) >= integer_columns_from)
+      std::snprintf(buf, sizeof(buf), "%s%.0f", k ? "," : "", values[k]);
+    else
+      std::snprintf(buf, sizeof(buf), "%s%.10g", k ? "," : "", values[k]);
+    line += buf;
+  }
+  line += "\n";
+  // One write per row: a killed run leaves whole rows behind, flushed every few rows.
+  std::fputs(line.c_str(), f_);
+  if (++rows_ % 20 == 0) std::fflush(f_);
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode ForceLog::close() {
+  PetscFunctionBeginUser;
+  if (f_) std::fclose(f_);
+  f_ = nullptr;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+void JsonObject::add(const std::string &key, double value) {
+  char buf[64];
+  if (std::isfinite(value))
+    std::snprintf(buf, sizeof(buf), "%.10g", value);
+  else
+    std::snprintf(buf, sizeof(buf), "null");
+  items_.emplace_back(key, buf);
+}
+
+void JsonObject::add(const std::string &key, long value) { items_.emplace_back(key, std::to_string(value)); }
+
+void JsonObject::add(const std::string &key, const std::string &value) {
+  std::string esc = "\"";
+  for (char ch : value) {
+    if (ch == '"' || ch == '\\') esc += '\\';
+    esc += ch;
+  }
+  items_.emplace_back(key, esc + "\"");
+}
+
+void JsonObject::addRaw(const std::string &key, const std::string &json) { items_.emplace_back(key, json); }
+
+std::string JsonObject::str() const {
+  std::string out = "{\n";
+  for (std::size_t k = 0; k < items_.size(); ++k)
+    out += "  \"" + items_[k].first + "\": " + items_[k].second + (k + 1 < items_.size() ? ",\n" : "\n");
+  return out + "}\n";
+}
+
+PetscErrorCode writeFileAtomic(MPI_Comm comm, const std::string &path, const std::string &text) {
+  PetscMPIInt rank;
+  int ok = 1;
+  PetscFunctionBeginUser;
+  PetscCallMPI(MPI_Comm_rank(comm, &rank));
+  if (rank == 0) {
+    const std::string tmp = path + ".tmp";
+    FILE *f = std::fopen(tmp.c_str(), "w");
+    ok = f && std::fputs(text.c_str(), f) >= 0;
+    if (f) ok = (std::fclose(f) == 0) && ok;
+    ok = ok && std::rename(tmp.c_str(), path.c_str()) == 0;
+  }
+  PetscCallMPI(MPI_Bcast(&ok, 1, MPI_INT, 0, comm));
+  PetscCheck(ok, comm, PETSC_ERR_FILE_WRITE, "cannot write %s", path.c_str());
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+}  // namespace mpswedge

@@ -1,0 +1,141 @@
+#include "mpswedge/ppe.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <utility>
+
+namespace mpswedge {
+
+PressureSolver::~PressureSolver() {
+  // Destructors cannot propagate PETSc errors; these calls only free memory.
+  (void)MatDestroy(&A_);
+  (void)VecDestroy(&b_);
+  (void)VecDestroy(&x_);
+  (void)KSPDestroy(&ksp_);
+}
+
+PetscErrorCode PressureSolver::setup(MPI_Comm comm) {
+  PC pc;
+  PetscFunctionBeginUser;
+  comm_ = comm;
+  PetscCall(KSPCreate(comm, &ksp_));
+  PetscCall(KSPSetOptionsPrefix(ksp_, "ppe_"));
+  PetscCall(KSPSetType(ksp_, KSPCG));
+  PetscCall(KSPGetPC(ksp_, &pc));
+  PetscCall(PCSetType(pc, PCHYPRE));
+  PetscCall(PCHYPRESetType(pc, "boomeramg"));
+  // Relative tolerance on the preconditioned residual; the previous step's pressure is the
+  // initial guess, so few iterations are needed once the flow is established.
+  PetscCall(KSPSetTolerances(ksp_, 1e-8, 1e-30, PETSC_DEFAULT, 500));
+  PetscCall(KSPSetInitialGuessNonzero(ksp_, PETSC_TRUE));
+  PetscCall(KSPSetFromOptions(ksp_));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode PressureSolver::numberUnknowns(const ParticleStore &s, std::vector<PetscInt> &global_row) {
+  PetscFunctionBeginUser;
+  global_row.assign(s.size(), -1);
+  nlocal_ = 0;
+  for (std::size_t i = 0; i < s.owned; ++i)
+    if (s.inPressureSystem(i) && !s.surface[i]) global_row[i] = nlocal_++;
+  PetscCallMPI(MPI_Exscan(&nlocal_, &first_row_, 1, MPIU_INT, MPI_SUM, comm_));
+  PetscMPIInt rank;
+  PetscCallMPI(MPI_Comm_rank(comm_, &rank));
+  if (rank == 0) first_row_ = 0;
+  for (std::size_t i = 0; i < s.owned; ++i)
+    if (global_row[i] >= 0) global_row[i] += first_row_;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode PressureSolver::assemble(const ParticleStore &s, const NeighbourList &nb,
+                                        const LatticeConstants &c, const std::vector<double> &source,
+                                        const std::vector<PetscInt> &global_row) {
+  PetscFunctionBeginUser;
+  const double re2 = c.re_lap * c.re_lap, coef = 4.0 / (c.n0_lap * c.lambda);  // 2D/(n0 lambda)
+  std::vector<PetscInt> ia(1, 0), ja;
+  std::vector<PetscScalar> va;
+  ja.reserve(nb.pairs());
+  va.reserve(nb.pairs());
+  std::vector<std::pair<PetscInt, PetscScalar>> row;
+  std::vector<PetscScalar> rhs;
+  rhs.reserve(nlocal_);
+  for (std::size_t i = 0; i < s.owned; ++i) {
+    if (global_row[i] < 0) continue;
+    row.clear();
+    double diag = 0;
+    for (std::size_t k = nb.begin(i); k < nb.end(i); ++k) {
+      const std::size_t j = nb.index[k];
+      if (!s.inPressureSystem(j)) continue;
+      const double dx = s.x[j] - s.x[i], dy = s.y[j] - s.y[i], r2 = dx * dx + dy * dy;
+      if (r2 >= re2) continue;
+      const double a = coef * kernel(std::sqrt(r2), c.re_lap);
+      diag += a;                                   // surface neighbours: P_j = 0 (Dirichlet)
+      if (global_row[j] >= 0) row.emplace_back(global_row[j], -a);
+    }
+    row.emplace_back(global_row[i], diag);
+    std::sort(row.begin(), row.end());
+    for (const auto &e : row) {
+      ja.push_back(e.first);
+      va.push_back(e.second);
+    }
+    ia.push_back(static_cast<PetscInt>(ja.size()));
+    rhs.push_back(-source[i]);
+  }
+  PetscCall(MatDestroy(&A_));
+  PetscCall(VecDestroy(&b_));
+  PetscCall(VecDestroy(&x_));
+  // The sparsity changes every step; building from CSR gives exact preallocation at once.
+  PetscCall(MatCreateMPIAIJWithArrays(comm_, nlocal_, nlocal_, PETSC_DETERMINE, PETSC_DETERMINE, ia.data(),
+                                      ja.data(), va.data(), &A_));
+  PetscCall(MatSetOption(A_, MAT_SYMMETRIC, PETSC_TRUE));
+  PetscCall(MatCreateVecs(A_, &x_, &b_));
+  {
+    PetscScalar *bb;
+    PetscCall(VecGetArray(b_, &bb));
+    std::copy(rhs.begin(), rhs.end(), bb);
+    PetscCall(VecRestoreArray(b_, &bb));
+  }
+  {
+    PetscScalar *xx;
+    PetscCall(VecGetArray(x_, &xx));
+    PetscInt r = 0;
+    for (std::size_t i = 0; i < s.owned; ++i)
+      if (global_row[i] >= 0) xx[r++] = s.p[i];
+    PetscCall(VecRestoreArray(x_, &xx));
+  }
+  PetscCall(KSPSetOperators(ksp_, A_, A_));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode PressureSolver::solve(ParticleStore &s, PressureSolveStats &stats) {
+  KSPConvergedReason reason;
+  PetscFunctionBeginUser;
+  PetscCall(VecGetSize(b_, &stats.unknowns));
+  if (stats.unknowns > 0) {
+    PetscCall(KSPSolve(ksp_, b_, x_));
+    PetscCall(KSPGetConvergedReason(ksp_, &reason));
+    PetscCall(KSPGetIterationNumber(ksp_, &stats.iterations));
+    PetscCall(KSPGetResidualNorm(ksp_, &stats.residual));
+    PetscCheck(reason > 0, comm_, PETSC_ERR_NOT_CONVERGED,
+               "pressure solve did not converge: %s after %d iterations (see -ppe_ksp_converged_reason, "
+               "-ppe_ksp_rtol, -ppe_ksp_max_it)",
+               KSPConvergedReasons[reason], (int)stats.iterations);
+  } else {
+    stats.iterations = 0;
+    stats.residual = 0;
+  }
+  const PetscScalar *xx;
+  PetscCall(VecGetArrayRead(x_, &xx));
+  PetscInt r = 0;
+  for (std::size_t i = 0; i < s.owned; ++i) {
+    if (s.inPressureSystem(i) && !s.surface[i])
+      s.p[i] = xx[r++];
+    else
+      s.p[i] = 0;
+  }
+  PetscCall(VecRestoreArrayRead(x_, &xx));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+}  // namespace mpswedge

@@ -1,0 +1,114 @@
+#include "mpswedge/scene.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace mpswedge {
+
+namespace {
+constexpr double kEps = 1e-9;
+std::int64_t nextId(const ParticleStore &s) { return static_cast<std::int64_t>(s.size()); }
+}  // namespace
+
+void addTank(const Params &p, ParticleStore &s) {
+  const double dp = p.dp, L = p.tank_length;
+  const int layers = p.wall_layers + p.dummy_layers;
+  const double thick = layers * dp;
+  // Lattice points (k + 1/2) dp from each wall face; the right wall is mirrored from x = L.
+  const int nx_in = static_cast<int>(std::floor(L / dp + kEps));
+  const int ny = static_cast<int>(std::floor(p.tank_height / dp + kEps));
+  auto classify = [&](double x, double y, double nxv, double nyv) {
+    const double dx = std::max({0.0, -x, x - L}), dy = std::max(0.0, -y);
+    const double d = std::hypot(dx, dy);  // distance to the water side of the walls
+    if (d < p.wall_layers * dp - kEps) {
+      s.add(nextId(s), Kind::Wall, Body::Tank, x, y, nxv, nyv, dp);
+    } else if (d < thick - kEps) {
+      s.add(nextId(s), Kind::Dummy, Body::Tank, x, y, nxv, nyv, 0);
+    }
+  };
+  for (int j = -layers; j < ny; ++j) {
+    const double y = (j + 0.5) * dp;
+    for (int i = -layers; i < 0; ++i) {  // left wall and its corner
+      const double x = (i + 0.5) * dp;
+      classify(x, y, y < 0 && -y > -x ? 0 : 1, y < 0 && -y > -x ? 1 : 0);
+    }
+    if (j < 0) {  // bottom
+      for (int i = 0; i < nx_in; ++i) classify((i + 0.5) * dp, y, 0, 1);
+    }
+    for (int i = 0; i < layers; ++i) {  // right wall and its corner
+      const double x = L + (i + 0.5) * dp;
+      classify(x, y, y < 0 && -y > x - L ? 0 : -1, y < 0 && -y > x - L ? 1 : 0);
+    }
+  }
+}
+
+void addWaterBlock(const Params &p, ParticleStore &s) {
+  const int nx = static_cast<int>(std::floor(p.water_length / p.dp + kEps));
+  const int ny = static_cast<int>(std::floor(p.water_depth / p.dp + kEps));
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) s.add(nextId(s), Kind::Fluid, Body::None, (i + 0.5) * p.dp, (j + 0.5) * p.dp);
+}
+
+void addWedge(const Params &p, ParticleStore &s) {
+  const double dp = p.dp, xc = p.wedge_x, yk = p.water_depth;
+  const double b = p.deadrise * M_PI / 180.0, tb = std::tan(b), cb = std::cos(b), sb = std::sin(b);
+  const double H = p.wedgeHeightValue(), half = p.wedgeHalfBreadth();
+  const int layers = p.wall_layers + p.dummy_layers;
+  auto add = [&](int layer, double x, double y, double nxv, double nyv, double ds = -1) {
+    if (layer < p.wall_layers)
+      s.add(nextId(s), Kind::Wall, Body::Wedge, x, y, nxv, nyv, ds < 0 ? dp : ds);
+    else
+      s.add(nextId(s), Kind::Dummy, Body::Wedge, x, y, nxv, nyv, 0);
+  };
+  if (p.placement == Placement::Lattice) {
+    // Original placement: background-lattice points inside the outline, by depth below it.
+    const int i0 = static_cast<int>(std::floor((xc - half) / dp)) - 1;
+    const int i1 = static_cast<int>(std::ceil((xc + half) / dp)) + 1;
+    const int j0 = static_cast<int>(std::floor(yk / dp)) - 1;
+    const int j1 = static_cast<int>(std::ceil((yk + H) / dp)) + 1;
+    for (int j = j0; j <= j1; ++j) {
+      for (int i = i0; i <= i1; ++i) {
+        const double x = (i + 0.5) * dp, y = (j + 0.5) * dp;
+        const double d_side = (y - yk - std::fabs(x - xc) * tb) * cb;
+        const double d_top = yk + H - y;
+        const double d = std::min(d_side, d_top);
+        if (d < -kEps || d >= layers * dp - kEps) continue;
+        const int layer = static_cast<int>(std::floor(d / dp + kEps));
+        const double sgn = x >= xc ? 1.0 : -1.0;
+        if (d_side <= d_top)
+          add(layer, x, y, sgn * sb, -cb);
+        else
+          add(layer, x, y, 0, 1);
+      }
+    }
+    return;
+  }
+  // Conforming placement (paper eq. 11): even spacing dp along each side from the keel,
+  // every further layer on a line parallel to the side, one dp deeper along its normal.
+  for (int m = 0; m < layers; ++m) {
+    const double o = (m + 0.5) * dp;          // depth of this layer below the outline
+    const double apex_y = yk + o / cb;        // where the two offset sides meet
+    const double y_top = yk + H - o;          // this layer's line under the deck
+    if (apex_y > y_top) break;
+    // The keel particle stands for dp of outline, half on each side: dp cos b projected.
+    add(m, xc, apex_y, 0, -1, dp * cb);
+    for (int k = 1;; ++k) {
+      const double y = apex_y + k * dp * sb;
+      if (y > y_top + kEps) break;
+      for (double sgn : {-1.0, 1.0}) add(m, xc + sgn * k * dp * cb, y, sgn * sb, -cb);
+    }
+    // The deck: a row along the top, kept clear of the side particles.
+    const double x_side_top = (y_top - apex_y) / tb;
+    for (int q = 0; (q + 0.5) * dp <= x_side_top - 0.7 * dp; ++q)
+      for (double sgn : {-1.0, 1.0}) add(m, xc + sgn * (q + 0.5) * dp, y_top, 0, 1);
+  }
+}
+
+void buildScene(const Params &p, ParticleStore &all) {
+  addTank(p, all);
+  addWaterBlock(p, all);
+  if (p.scene == SceneType::Wedge) addWedge(p, all);
+  all.owned = all.size();
+}
+
+}  // namespace mpswedge
