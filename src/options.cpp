@@ -154,6 +154,7 @@ PetscErrorCode processOptions(MPI_Comm comm, Params &p) {
   PetscCall(PetscOptionsReal("-window_end", "end of the force fit window (units of t_sep), in (window_start, 1.5]", "", p.window_end, &p.window_end, NULL));
   PetscCall(PetscOptionsString("-output_dir", "output directory (default out/<case>)", "", outdir, outdir, sizeof(outdir), NULL));
   PetscCall(PetscOptionsInt("-progress_interval", "steps between progress lines, >= 0; 0: about 20 per run", "", p.progress_interval, &p.progress_interval, NULL));
+  PetscCall(PetscOptionsBool("-particles_csv", "write the final state of every particle to particles.csv", "", p.particles_csv, &p.particles_csv, NULL));
   PetscOptionsEnd();
   if (help) PetscFunctionReturn(PETSC_SUCCESS);
 
@@ -243,11 +244,11 @@ PetscErrorCode checkUnusedOptions(MPI_Comm comm, const Params &) {
   for (PetscInt i = 0; i < n; ++i) {
     const std::string key = names[i];
     auto it = g_case_keys.find(key);
-    bad += "  -" + key + (it != g_case_keys.end() ? " (from case file " + it->second + ")" : "") + "\n";
+    bad += "-" + key + (it != g_case_keys.end() ? " (in case file " + it->second + ")" : "") + " ";
   }
   PetscCall(PetscOptionsLeftRestore(NULL, &n, &names, &values));
   PetscCheck(bad.empty(), comm, PETSC_ERR_USER_INPUT,
-             "unknown option(s), misspelt or not used by this scene:\n%srun with -help to list every option",
+             "unknown option(s): %s(misspelt, or not an option of mpswedge); run with -help to list every option",
              bad.c_str());
   PetscFunctionReturn(PETSC_SUCCESS);
 }

@@ -104,6 +104,9 @@ PetscErrorCode PressureSolver::assemble(const ParticleStore &s, const NeighbourL
       if (global_row[i] >= 0) xx[r++] = s.p[i];
     PetscCall(VecRestoreArray(x_, &xx));
   }
+  // The number of unknowns changes as the free surface moves: drop the old operators and
+  // preconditioner data (KSPReset keeps the KSP and PC types and their options).
+  PetscCall(KSPReset(ksp_));
   PetscCall(KSPSetOperators(ksp_, A_, A_));
   PetscFunctionReturn(PETSC_SUCCESS);
 }

@@ -152,7 +152,7 @@ PetscErrorCode Simulation::step() {
 
   PetscCall(PetscLogStagePush(st->output));
   Loads loads;
-  PetscCall(computeLoads(comm_, s_, p_.tank_length, loads));
+  PetscCall(computeLoads(comm_, s_, p_.tank_length, p_.dp, loads));
   PetscCheck(loads.fluid_ymin > -(p_.wall_layers + p_.dummy_layers) * p_.dp, comm_, PETSC_ERR_FP,
              "step %d (t = %g s): a fluid particle left the tank through the bottom (y = %g m); the run is "
              "unstable, try a smaller -dt",
@@ -212,6 +212,21 @@ PetscErrorCode Simulation::finish() {
     summary_.bottom_pressure = n ? sum / n : 0;
   }
   PetscCall(writeSummary());
+  if (p_.particles_csv) PetscCall(writeParticlesCsv());
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode Simulation::writeParticlesCsv() {
+  PetscFunctionBeginUser;
+  // Debugging aid for one rank; the parallel snapshots are HDF5.
+  std::string text = "id,kind,body,x,y,u,v,p,n,surface\n";
+  char buf[256];
+  for (std::size_t i = 0; i < s_.owned; ++i) {
+    std::snprintf(buf, sizeof(buf), "%lld,%d,%d,%.9g,%.9g,%.6g,%.6g,%.6g,%.6g,%d\n", (long long)s_.id[i], s_.kind[i],
+                  s_.body[i], s_.x[i], s_.y[i], s_.u[i], s_.v[i], s_.p[i], s_.n[i], (int)s_.surface[i]);
+    text += buf;
+  }
+  PetscCall(writeFileAtomic(comm_, p_.output_dir + "/particles.csv", text));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 

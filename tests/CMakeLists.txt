@@ -1,1 +1,42 @@
+find_path(CATCH2_INCLUDE_DIR catch2/catch.hpp REQUIRED)
 
+add_executable(mpswedge_tests
+  main.cpp test_kernel.cpp test_operators.cpp test_surface.cpp test_reference.cpp
+  test_scene.cpp test_ppe.cpp test_runs.cpp)
+target_include_directories(mpswedge_tests PRIVATE ${CATCH2_INCLUDE_DIR})
+target_link_libraries(mpswedge_tests PRIVATE mpswedge_lib)
+
+# Every test runs under mpiexec, one ctest entry per Catch2 tag so that ctest -j runs them
+# side by side. ALLOW_RUN_AS_ROOT lets Open MPI run in root containers and CI.
+set(MPIEXEC_ENV "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
+function(mpswedge_catch_test name tag ranks)
+  add_test(NAME ${name} COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${ranks}
+           $<TARGET_FILE:mpswedge_tests> "${tag}")
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "${MPIEXEC_ENV}" PROCESSORS ${ranks})
+endfunction()
+mpswedge_catch_test(kernel "[kernel]" 1)
+mpswedge_catch_test(operators "[operators]" 1)
+mpswedge_catch_test(surface "[surface]" 1)
+mpswedge_catch_test(reference "[reference]" 1)
+mpswedge_catch_test(scene "[scene]" 1)
+mpswedge_catch_test(ppe "[ppe]" 1)
+mpswedge_catch_test(hydrostatic "[hydrostatic]" 1)
+mpswedge_catch_test(wedge45 "[wedge45]" 1)
+
+# Bad input: the program must exit non-zero with a message naming the option and the range.
+function(mpswedge_bad_input name pattern)
+  add_test(NAME bad_input_${name}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.sh "${pattern}"
+                   ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 1 $<TARGET_FILE:mpswedge> ${ARGN})
+  set_tests_properties(bad_input_${name} PROPERTIES ENVIRONMENT "${MPIEXEC_ENV}")
+endfunction()
+set(OUT -output_dir ${CMAKE_CURRENT_BINARY_DIR}/bad_input_out)
+mpswedge_bad_input(unknown_case "-case nosuchcase: no such case file; allowed: .*wedge45" -case nosuchcase ${OUT})
+mpswedge_bad_input(no_case "-case is required" ${OUT})
+mpswedge_bad_input(misspelt_option "unknown option\\(s\\): -dpp " -case wedge45 -dpp 0.02 ${OUT})
+mpswedge_bad_input(dp_zero "-dp 0\\.?: the particle spacing must be > 0" -case wedge45 -dp 0 ${OUT})
+mpswedge_bad_input(dp_negative "-dp -0\\.01: the particle spacing must be > 0" -case wedge45 -dp -0.01 ${OUT})
+mpswedge_bad_input(wedge_off_water "-wedge_x 2.9 .*must lie over the water, allowed wedge_x in" -case wedge45 -wedge_x 2.9 ${OUT})
+mpswedge_bad_input(dt_unstable "-dt 0.01: unstable; allowed 0 < dt <= " -case wedge45 -dp 0.02 -dt 0.01 ${OUT})
+mpswedge_bad_input(both_sizes "give exactly one of them" -case wedge45 -wedge_breadth 0.5 -wedge_height 0.2 ${OUT})
+mpswedge_bad_input(bad_placement "placement" -case wedge45 -placement staircase ${OUT})

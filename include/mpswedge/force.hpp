@@ -11,13 +11,13 @@ namespace mpswedge {
 
 struct Loads {
   double fy = 0;          // vertical force per unit length on the wedge (N/m), up positive
-  double p_bottom = 0;    // mean pressure of the tank-bottom wall particles in the middle half
+  double p_bottom = 0;    // pressure on the tank bottom, middle half (see computeLoads)
   double front = 0;       // largest x of any fluid particle (surge front)
   double fluid_ymin = 0;  // lowest fluid particle (a leak through the bottom shows here)
 };
 
 // F = -sum P ds n over the wedge's first-kind wall particles (n points into the water).
-PetscErrorCode computeLoads(MPI_Comm comm, const ParticleStore &s, double tank_length, Loads &loads);
+PetscErrorCode computeLoads(MPI_Comm comm, const ParticleStore &s, double tank_length, double dp, Loads &loads);
 
 struct ForceFit {
   double raw = 0;          // mean of F / (rho V^3 t) over the window (gravity included)

@@ -45,7 +45,8 @@ struct Params {
 
   // Output.
   std::string output_dir;
-  PetscInt progress_interval = 0;  // steps between progress lines; 0: about 20 lines per run
+  PetscInt progress_interval = 0;
+  PetscBool particles_csv = PETSC_FALSE;  // write every particle's final state to particles.csv  // steps between progress lines; 0: about 20 lines per run
 
   // Derived by processOptions.
   double tanb() const;

@@ -48,6 +48,7 @@ class Simulation {
   PetscErrorCode searchNeighbours();
   PetscErrorCode progress(double elapsed);
   PetscErrorCode writeSummary();
+  PetscErrorCode writeParticlesCsv();
 
   MPI_Comm comm_;
   Params p_;

@@ -1,0 +1,112 @@
+// Operators on fields with known derivatives, in the interior of a square lattice, where
+// the MPS operators are exact: grad of a linear field, lap of a quadratic, div of a linear
+// velocity. Also the cell-list search against brute force.
+#include "mpswedge/operators.hpp"
+#include "test_util.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+using namespace mpswedge;
+
+namespace {
+constexpr double dp = 0.02;
+constexpr int N = 24;
+bool interior(const ParticleStore &s, std::size_t i) {
+  const double margin = 4.5 * dp, L = N * dp;
+  return s.x[i] > margin && s.x[i] < L - margin && s.y[i] > margin && s.y[i] < L - margin;
+}
+}  // namespace
+
+TEST_CASE("cell-list neighbour search equals brute force", "[operators]") {
+  auto s = testutil::lattice(N, N, dp);
+  // Perturb the lattice so that distances are not all on shells.
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    s.x[i] += 0.3 * dp * std::sin(12.9898 * i);
+    s.y[i] += 0.3 * dp * std::cos(78.233 * i);
+  }
+  NeighbourList nb;
+  const double r = 4.0 * dp;
+  REQUIRE(buildNeighbourList(s, r, nb));
+  std::size_t pairs = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    std::vector<std::uint32_t> brute;
+    for (std::size_t j = 0; j < s.size(); ++j)
+      if (j != i && std::hypot(s.x[j] - s.x[i], s.y[j] - s.y[i]) < r) brute.push_back(j);
+    std::vector<std::uint32_t> got(nb.index.begin() + nb.begin(i), nb.index.begin() + nb.end(i));
+    std::sort(got.begin(), got.end());
+    REQUIRE(got == brute);
+    pairs += brute.size();
+  }
+  CHECK(nb.pairs() == pairs);
+  s.x[7] = NAN;
+  CHECK_FALSE(buildNeighbourList(s, r, nb));
+}
+
+TEST_CASE("number density of the lattice interior is n0", "[operators]") {
+  auto s = testutil::lattice(N, N, dp);
+  const auto c = latticeConstants(dp, 2.1, 4.0);
+  NeighbourList nb;
+  REQUIRE(buildNeighbourList(s, c.re_lap, nb));
+  numberDensity(s, nb, c.re_n);
+  int checked = 0;
+  for (std::size_t i = 0; i < s.owned; ++i)
+    if (interior(s, i)) {
+      CHECK(s.n[i] == Approx(c.n0).epsilon(1e-13));
+      ++checked;
+    }
+  CHECK(checked > 100);
+}
+
+TEST_CASE("gradient of a linear field is exact in the interior", "[operators]") {
+  auto s = testutil::lattice(N, N, dp);
+  const auto c = latticeConstants(dp, 2.1, 4.0);
+  NeighbourList nb;
+  REQUIRE(buildNeighbourList(s, c.re_lap, nb));
+  const double a = 3.7e3, b = -1.9e3, p0 = 5e4;
+  std::vector<double> P(s.size()), gx, gy;
+  for (std::size_t i = 0; i < s.size(); ++i) P[i] = p0 + a * s.x[i] + b * s.y[i];
+  pressureGradient(s, nb, c, P, gx, gy);
+  for (std::size_t i = 0; i < s.owned; ++i) {
+    if (!interior(s, i)) continue;
+    CHECK(gx[i] == Approx(a).epsilon(1e-11));
+    CHECK(gy[i] == Approx(b).epsilon(1e-11));
+  }
+}
+
+TEST_CASE("Laplacian of a quadratic field is exact in the interior", "[operators]") {
+  auto s = testutil::lattice(N, N, dp);
+  const auto c = latticeConstants(dp, 2.1, 4.0);
+  NeighbourList nb;
+  REQUIRE(buildNeighbourList(s, c.re_lap, nb));
+  // phi = 2 x^2 - 0.5 y^2 + 3 x y + x + 7: lap phi = 4 - 1 = 3.
+  std::vector<double> phi(s.size()), lap;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const double x = s.x[i], y = s.y[i];
+    phi[i] = 2 * x * x - 0.5 * y * y + 3 * x * y + x + 7;
+  }
+  laplacian(s, nb, c, phi, lap);
+  for (std::size_t i = 0; i < s.owned; ++i)
+    if (interior(s, i)) CHECK(lap[i] == Approx(3.0).epsilon(1e-9));
+  // And the Laplacian of a linear field vanishes.
+  for (std::size_t i = 0; i < s.size(); ++i) phi[i] = 4 * s.x[i] - 2 * s.y[i];
+  laplacian(s, nb, c, phi, lap);
+  for (std::size_t i = 0; i < s.owned; ++i)
+    if (interior(s, i)) CHECK(lap[i] == Approx(0.0).margin(1e-9));
+}
+
+TEST_CASE("divergence of a linear velocity field is exact in the interior", "[operators]") {
+  auto s = testutil::lattice(N, N, dp);
+  const auto c = latticeConstants(dp, 2.1, 4.0);
+  NeighbourList nb;
+  REQUIRE(buildNeighbourList(s, c.re_lap, nb));
+  // u = A r + u0 with trace(A) = 1.5 - 0.25.
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    s.u[i] = 1.5 * s.x[i] + 0.8 * s.y[i] + 0.3;
+    s.v[i] = -2.0 * s.x[i] - 0.25 * s.y[i] - 1.0;
+  }
+  std::vector<double> div;
+  velocityDivergence(s, nb, c, div);
+  for (std::size_t i = 0; i < s.owned; ++i)
+    if (interior(s, i)) CHECK(div[i] == Approx(1.25).epsilon(1e-11));
+}

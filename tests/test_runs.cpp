@@ -1,0 +1,42 @@
+// Whole runs on coarse particles: hydrostatic pressure after the water settles, and the
+// slamming coefficient of the 45 deg wedge against the paper's Table 1.
+#include "mpswedge/reference.hpp"
+#include "test_util.hpp"
+
+#include <cmath>
+
+using namespace mpswedge;
+
+TEST_CASE("hydrostatic tank: bottom pressure settles to rho g d", "[hydrostatic]") {
+  testutil::setOptions(
+      "-case hydrostatic -tank_length 0.5 -tank_height 0.6 -water_depth 0.5 -dp 0.02 -dt 0.001 -t_end 1.5 "
+      "-output_dir test_out/hydrostatic -progress_interval 500");
+  Simulation sim(PETSC_COMM_WORLD);
+  REQUIRE(sim.run() == 0);
+  const auto &p = sim.params();
+  const double expected = p.rho * p.gravity * p.water_depth;
+  // Time mean over the last quarter of the run.
+  CHECK(sim.summary().bottom_pressure == Approx(expected).epsilon(0.02));
+  // Every particle still in the tank, none lost.
+  const auto &s = sim.particles();
+  for (std::size_t i = 0; i < s.owned; ++i) {
+    if (!s.isFluid(i)) continue;
+    CHECK(s.y[i] > 0);
+    CHECK(s.y[i] < p.water_depth + 2 * p.dp);
+    CHECK(s.x[i] > 0);
+    CHECK(s.x[i] < p.tank_length);
+  }
+  PetscOptionsClear(NULL);
+}
+
+TEST_CASE("wedge45 at dp 0.02: slamming coefficient against the paper", "[wedge45]") {
+  // dt scaled with dp from the paper's 0.0002 s at 0.005 m (same Courant number).
+  testutil::setOptions("-case wedge45 -dp 0.02 -dt 0.0008 -output_dir test_out/wedge45 -progress_interval 50");
+  Simulation sim(PETSC_COMM_WORLD);
+  REQUIRE(sim.run() == 0);
+  const auto &f = sim.summary().fit;
+  INFO("raw " << f.raw << ", fitted " << f.coefficient << ", oscillation " << f.oscillation);
+  CHECK(f.raw == Approx(reference::paperMps(45)).epsilon(0.15));
+  CHECK(f.samples > 50);
+  PetscOptionsClear(NULL);
+}

@@ -1,0 +1,104 @@
+// Scene geometry: the tank's layers, the wedge's two placements (the conforming one exactly
+// on offset lines with even spacing, eq. 11), unique ids, nothing overlapping the water.
+#include "mpswedge/scene.hpp"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <set>
+
+using namespace mpswedge;
+
+namespace {
+Params wedgeParams(Placement placement) {
+  Params p;
+  p.scene = SceneType::Wedge;
+  p.dp = 0.02;
+  p.deadrise = 30;
+  p.wedge_height = 0.2;
+  p.wedge_x = 1.5;
+  p.water_length = 3.0;
+  p.placement = placement;
+  return p;
+}
+}  // namespace
+
+TEST_CASE("tank and water block", "[scene]") {
+  Params p;
+  p.scene = SceneType::Hydrostatic;
+  p.tank_length = 1.0;
+  p.tank_height = 1.2;
+  p.water_depth = 0.5;
+  p.water_length = 1.0;
+  p.dp = 0.02;
+  ParticleStore s;
+  buildScene(p, s);
+  std::size_t fluid = 0, wall = 0, dummy = 0;
+  std::set<std::int64_t> ids(s.id.begin(), s.id.end());
+  CHECK(ids.size() == s.size());
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    fluid += s.isFluid(i);
+    wall += s.isWall(i);
+    dummy += s.isDummy(i);
+    if (s.isWall(i)) {  // every first-kind wall particle is half a spacing from the water side
+      const double d = std::max({-s.x[i], s.x[i] - p.tank_length, -s.y[i]});
+      CHECK(d == Approx(0.5 * p.dp).epsilon(1e-9));
+    }
+  }
+  CHECK(fluid == 50 * 25);
+  // Bottom 50 + two side walls of 60 rows + corners: (rows below 0: 3, each side 3 columns).
+  CHECK(wall == 50 + 2 * 60 + 2 * 1);
+  CHECK(dummy == 2 * 50 + 2 * (2 * 60) + 2 * (9 - 1 - 1));  // corners: 3x3 minus wall and far corner
+  CHECK(s.owned == s.size());
+}
+
+TEST_CASE("conforming wedge: sides on offset lines, spacing dp, keel at the water line", "[scene]") {
+  const Params p = wedgeParams(Placement::Conforming);
+  ParticleStore s;
+  addWedge(p, s);
+  const double b = p.deadrise * M_PI / 180, tb = std::tan(b), cb = std::cos(b);
+  int side_walls = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const double d_side = (s.y[i] - p.water_depth - std::fabs(s.x[i] - p.wedge_x) * tb) * cb;
+    const double d_top = p.water_depth + p.wedgeHeightValue() - s.y[i];
+    CHECK(std::min(d_side, d_top) > 0);  // nothing below the outline
+    if (s.isWall(i) && s.ny[i] < 0) {
+      CHECK(d_side == Approx(0.5 * p.dp).epsilon(1e-9));
+      ++side_walls;
+    }
+    if (s.isDummy(i) && d_side < d_top) {
+      const double layer = d_side / p.dp - 0.5;  // 1 or 2
+      CHECK(std::fabs(layer - std::round(layer)) < 1e-9);
+    }
+  }
+  // Even spacing along one side: projections on the side direction are multiples of dp.
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (!(s.isWall(i) && s.ny[i] < 0 && s.x[i] > p.wedge_x)) continue;
+    const double along = (s.x[i] - p.wedge_x) / cb / p.dp;
+    CHECK(std::fabs(along - std::round(along)) < 1e-9);
+  }
+  const double side_length = (p.wedgeHeightValue() - 0.5 * p.dp - 0.5 * p.dp / cb) / std::sin(b);
+  CHECK(side_walls == 1 + 2 * static_cast<int>(std::floor(side_length / p.dp + 1e-9)));
+}
+
+TEST_CASE("lattice wedge: background-lattice points in the band below the outline", "[scene]") {
+  const Params p = wedgeParams(Placement::Lattice);
+  ParticleStore s;
+  addWedge(p, s);
+  const double b = p.deadrise * M_PI / 180, tb = std::tan(b), cb = std::cos(b);
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    // On the background lattice.
+    const double fx = s.x[i] / p.dp - 0.5, fy = s.y[i] / p.dp - 0.5;
+    CHECK(std::fabs(fx - std::round(fx)) < 1e-9);
+    CHECK(std::fabs(fy - std::round(fy)) < 1e-9);
+    const double d_side = (s.y[i] - p.water_depth - std::fabs(s.x[i] - p.wedge_x) * tb) * cb;
+    const double d_top = p.water_depth + p.wedgeHeightValue() - s.y[i];
+    const double d = std::min(d_side, d_top);
+    CHECK(d >= 0);
+    if (s.isWall(i)) CHECK(d < p.dp);
+    if (s.isDummy(i)) CHECK(d >= p.dp - 1e-12);
+  }
+  // Lowest wedge particle is above the top water row by at least dp.
+  double ymin = 1e9;
+  for (double y : s.y) ymin = std::min(ymin, y);
+  CHECK(ymin - (p.water_depth - 0.5 * p.dp) >= p.dp - 1e-12);
+}
