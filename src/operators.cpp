@@ -1,5 +1,6 @@
 #include "mpswedge/operators.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace mpswedge {
@@ -50,18 +51,31 @@ void detectSurface(ParticleStore &s, const NeighbourList &nb, const LatticeConst
 }
 
 void pressureGradient(const ParticleStore &s, const NeighbourList &nb, const LatticeConstants &c,
-                      const std::vector<double> &P, std::vector<double> &gx, std::vector<double> &gy) {
+                      const std::vector<double> &P, GradientForm form, std::vector<double> &gx,
+                      std::vector<double> &gy) {
   const double re2 = c.re_n * c.re_n, coef = kDim / c.n0;
   gx.assign(s.owned, 0);
   gy.assign(s.owned, 0);
   for (std::size_t i = 0; i < s.owned; ++i) {
+    // Sum: P_j + P_i; Min: P_j - P_min = P_j + base with base = -P_min.
+    double base = P[i];
+    if (form == GradientForm::Min) {
+      double pmin = P[i];
+      for (std::size_t k = nb.begin(i); k < nb.end(i); ++k) {
+        const std::size_t j = nb.index[k];
+        if (s.isDummy(j)) continue;
+        const double dx = s.x[j] - s.x[i], dy = s.y[j] - s.y[i];
+        if (dx * dx + dy * dy < re2) pmin = std::min(pmin, P[j]);
+      }
+      base = -pmin;
+    }
     double sx = 0, sy = 0;
     for (std::size_t k = nb.begin(i); k < nb.end(i); ++k) {
       const std::size_t j = nb.index[k];
       if (s.isDummy(j)) continue;  // dummies carry no pressure
       const double dx = s.x[j] - s.x[i], dy = s.y[j] - s.y[i], r2 = dx * dx + dy * dy;
       if (r2 >= re2 || r2 == 0) continue;
-      const double w = (P[j] + P[i]) / r2 * kernel(std::sqrt(r2), c.re_n);
+      const double w = (P[j] + base) / r2 * kernel(std::sqrt(r2), c.re_n);
       sx += dx * w;
       sy += dy * w;
     }

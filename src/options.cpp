@@ -115,6 +115,9 @@ PetscErrorCode processOptions(MPI_Comm comm, Params &p) {
   }
   const char *scenes[] = {"wedge", "hydrostatic", "dambreak", "SceneType", "", NULL};
   const char *placements[] = {"lattice", "conforming", "Placement", "", NULL};
+  const char *wall_rows[] = {"poisson", "neumann", "WallPressure", "", NULL};
+  const char *gradients[] = {"sum", "min", "GradientForm", "", NULL};
+  PetscEnum wall_pressure = static_cast<PetscEnum>(p.wall_pressure), gradient = static_cast<PetscEnum>(p.pressure_gradient);
   PetscEnum scene = static_cast<PetscEnum>(p.scene), placement = static_cast<PetscEnum>(p.placement);
   char outdir[PETSC_MAX_PATH_LEN] = "";
   char case_name[PETSC_MAX_PATH_LEN] = "";
@@ -143,6 +146,8 @@ PetscErrorCode processOptions(MPI_Comm comm, Params &p) {
   PetscCall(PetscOptionsReal("-wedge_x", "keel x position (m); < 0: tank centre", "", p.wedge_x, &p.wedge_x, NULL));
   PetscCall(PetscOptionsEnum("-placement", "wedge particle placement", "", placements, placement, &placement, NULL));
   PetscCall(PetscOptionsReal("-ppe_gamma", "weight of the number-density source in the PPE, in [0, 1]", "", p.ppe_gamma, &p.ppe_gamma, NULL));
+  PetscCall(PetscOptionsEnum("-wall_pressure", "wall-particle rows of the PPE: poisson (mixed source, as the fluid) or neumann (dP/dn = rho g.n)", "", wall_rows, wall_pressure, &wall_pressure, NULL));
+  PetscCall(PetscOptionsEnum("-pressure_gradient", "pressure gradient: sum (P_j + P_i, paper eq. 4) or min (P_j - P_min)", "", gradients, gradient, &gradient, NULL));
   PetscCall(PetscOptionsReal("-surface_alpha", "surface threshold on |F| in units of |F|^0, in (0, 2]", "", p.surface_alpha, &p.surface_alpha, NULL));
   PetscCall(PetscOptionsReal("-surface_beta", "n/n0 below which the |F| test applies, in (0, 1]", "", p.surface_beta, &p.surface_beta, NULL));
   PetscCall(PetscOptionsReal("-surface_beta_low", "n/n0 below which a particle is surface outright, in (0, surface_beta]", "", p.surface_beta_low, &p.surface_beta_low, NULL));
@@ -160,6 +165,8 @@ PetscErrorCode processOptions(MPI_Comm comm, Params &p) {
 
   p.scene = static_cast<SceneType>(scene);
   p.placement = static_cast<Placement>(placement);
+  p.wall_pressure = static_cast<WallPressure>(wall_pressure);
+  p.pressure_gradient = static_cast<int>(gradient);
   p.output_dir = outdir[0] ? outdir : "out/" + p.case_name;
   if (p.water_length <= 0) p.water_length = p.tank_length;
 

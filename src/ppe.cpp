@@ -15,13 +15,31 @@ PressureSolver::~PressureSolver() {
   (void)KSPDestroy(&ksp_);
 }
 
-PetscErrorCode PressureSolver::setup(MPI_Comm comm) {
+namespace {
+// True when particle i (a wall) has a fluid neighbour within re_n.
+bool touchesFluid(const ParticleStore &s, const NeighbourList &nb, const LatticeConstants &c, std::size_t i) {
+  const double re2 = c.re_n * c.re_n;
+  for (std::size_t k = nb.begin(i); k < nb.end(i); ++k) {
+    const std::size_t j = nb.index[k];
+    if (!s.isFluid(j)) continue;
+    const double dx = s.x[j] - s.x[i], dy = s.y[j] - s.y[i];
+    if (dx * dx + dy * dy < re2) return true;
+  }
+  return false;
+}
+}  // namespace
+
+PetscErrorCode PressureSolver::setup(MPI_Comm comm, WallPressure wall_rows, double rho, double gravity) {
   PC pc;
   PetscFunctionBeginUser;
   comm_ = comm;
+  wall_rows_ = wall_rows;
+  rho_ = rho;
+  gravity_ = gravity;
   PetscCall(KSPCreate(comm, &ksp_));
   PetscCall(KSPSetOptionsPrefix(ksp_, "ppe_"));
-  PetscCall(KSPSetType(ksp_, KSPCG));
+  // CG needs the symmetric matrix of Poisson wall rows; Neumann rows break the symmetry.
+  PetscCall(KSPSetType(ksp_, wall_rows == WallPressure::Poisson ? KSPCG : KSPGMRES));
   PetscCall(KSPGetPC(ksp_, &pc));
   PetscCall(PCSetType(pc, PCHYPRE));
   PetscCall(PCHYPRESetType(pc, "boomeramg"));
@@ -33,12 +51,16 @@ PetscErrorCode PressureSolver::setup(MPI_Comm comm) {
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-PetscErrorCode PressureSolver::numberUnknowns(const ParticleStore &s, std::vector<PetscInt> &global_row) {
+PetscErrorCode PressureSolver::numberUnknowns(const ParticleStore &s, const NeighbourList &nb,
+                                              const LatticeConstants &c, std::vector<PetscInt> &global_row) {
   PetscFunctionBeginUser;
   global_row.assign(s.size(), -1);
   nlocal_ = 0;
-  for (std::size_t i = 0; i < s.owned; ++i)
-    if (s.inPressureSystem(i) && !s.surface[i]) global_row[i] = nlocal_++;
+  for (std::size_t i = 0; i < s.owned; ++i) {
+    if (!s.inPressureSystem(i) || s.surface[i]) continue;
+    if (wall_rows_ == WallPressure::Neumann && s.isWall(i) && !touchesFluid(s, nb, c, i)) continue;
+    global_row[i] = nlocal_++;
+  }
   PetscCallMPI(MPI_Exscan(&nlocal_, &first_row_, 1, MPIU_INT, MPI_SUM, comm_));
   PetscMPIInt rank;
   PetscCallMPI(MPI_Comm_rank(comm_, &rank));
@@ -64,6 +86,32 @@ PetscErrorCode PressureSolver::assemble(const ParticleStore &s, const NeighbourL
     if (global_row[i] < 0) continue;
     row.clear();
     double diag = 0;
+    if (wall_rows_ == WallPressure::Neumann && s.isWall(i)) {
+      // Neumann row (after Adami, Hu & Adams 2012, for a wall at constant velocity):
+      // sum_f W (P_w - P_f) = rho sum_f W g.(r_w - r_f), with W at radius re_n, scaled like
+      // the Laplacian rows. Surface fluid neighbours have P_f = 0.
+      const double re2n = c.re_n * c.re_n;
+      double b = 0;
+      for (std::size_t k = nb.begin(i); k < nb.end(i); ++k) {
+        const std::size_t j = nb.index[k];
+        if (!s.isFluid(j)) continue;
+        const double dx = s.x[j] - s.x[i], dy = s.y[j] - s.y[i], r2 = dx * dx + dy * dy;
+        if (r2 >= re2n) continue;
+        const double a = coef * kernel(std::sqrt(r2), c.re_n);
+        diag += a;
+        if (global_row[j] >= 0) row.emplace_back(global_row[j], -a);
+        b += a * rho_ * gravity_ * dy;  // g.(r_w - r_f) = -g (y_w - y_f) = g dy
+      }
+      row.emplace_back(global_row[i], diag);
+      std::sort(row.begin(), row.end());
+      for (const auto &e : row) {
+        ja.push_back(e.first);
+        va.push_back(e.second);
+      }
+      ia.push_back(static_cast<PetscInt>(ja.size()));
+      rhs.push_back(b);
+      continue;
+    }
     for (std::size_t k = nb.begin(i); k < nb.end(i); ++k) {
       const std::size_t j = nb.index[k];
       if (!s.inPressureSystem(j)) continue;
@@ -88,7 +136,7 @@ PetscErrorCode PressureSolver::assemble(const ParticleStore &s, const NeighbourL
   // The sparsity changes every step; building from CSR gives exact preallocation at once.
   PetscCall(MatCreateMPIAIJWithArrays(comm_, nlocal_, nlocal_, PETSC_DETERMINE, PETSC_DETERMINE, ia.data(),
                                       ja.data(), va.data(), &A_));
-  PetscCall(MatSetOption(A_, MAT_SYMMETRIC, PETSC_TRUE));
+  if (wall_rows_ == WallPressure::Poisson) PetscCall(MatSetOption(A_, MAT_SYMMETRIC, PETSC_TRUE));
   PetscCall(MatCreateVecs(A_, &x_, &b_));
   {
     PetscScalar *bb;
@@ -102,6 +150,7 @@ PetscErrorCode PressureSolver::assemble(const ParticleStore &s, const NeighbourL
     PetscInt r = 0;
     for (std::size_t i = 0; i < s.owned; ++i)
       if (global_row[i] >= 0) xx[r++] = s.p[i];
+    row_.assign(global_row.begin(), global_row.begin() + static_cast<long>(s.owned));
     PetscCall(VecRestoreArray(x_, &xx));
   }
   // The number of unknowns changes as the free surface moves: drop the old operators and
@@ -131,12 +180,7 @@ PetscErrorCode PressureSolver::solve(ParticleStore &s, PressureSolveStats &stats
   const PetscScalar *xx;
   PetscCall(VecGetArrayRead(x_, &xx));
   PetscInt r = 0;
-  for (std::size_t i = 0; i < s.owned; ++i) {
-    if (s.inPressureSystem(i) && !s.surface[i])
-      s.p[i] = xx[r++];
-    else
-      s.p[i] = 0;
-  }
+  for (std::size_t i = 0; i < s.owned; ++i) s.p[i] = row_[i] >= 0 ? xx[r++] : 0;
   PetscCall(VecRestoreArrayRead(x_, &xx));
   PetscFunctionReturn(PETSC_SUCCESS);
 }

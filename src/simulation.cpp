@@ -8,6 +8,7 @@
 #include <petsctime.h>
 
 #include <cmath>
+#include <limits>
 
 namespace mpswedge {
 
@@ -50,7 +51,7 @@ PetscErrorCode Simulation::setup() {
   PetscCall(PetscLogStagePush(st->setup));
   PetscCall(PetscTime(&wall_start_));
   PetscCall(processOptions(comm_, p_));
-  PetscCall(ppe_.setup(comm_));
+  PetscCall(ppe_.setup(comm_, p_.wall_pressure, p_.rho, p_.gravity));
   PetscCall(PetscOptionsHasHelp(NULL, &help));
   if (help) {
     help_only_ = true;
@@ -70,7 +71,7 @@ PetscErrorCode Simulation::setup() {
   PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &summary_.particles, 1, MPI_LONG, MPI_SUM, comm_));
 
   PetscCall(makeOutputDir(comm_, p_.output_dir));
-  PetscCall(force_log_.open(comm_, p_.output_dir + "/force.csv", "step,t,Fy,C,p_bottom,front,ppe_iterations"));
+  PetscCall(force_log_.open(comm_, p_.output_dir + "/force.csv", "step,t,Fy,C,Fy_exchange,p_bottom,front,ppe_iterations"));
   PetscCall(searchNeighbours());
   numberDensity(s_, nb_, c_.re_n);
   PetscCall(PetscPrintf(comm_,
@@ -125,7 +126,7 @@ PetscErrorCode Simulation::step() {
   PetscCall(PetscLogStagePop());
 
   PetscCall(PetscLogStagePush(st->assembly));
-  PetscCall(ppe_.numberUnknowns(s_, global_row_));
+  PetscCall(ppe_.numberUnknowns(s_, nb_, c_, global_row_));
   PetscCall(ppe_.assemble(s_, nb_, c_, source_, global_row_));
   PetscCall(PetscLogStagePop());
 
@@ -153,6 +154,10 @@ PetscErrorCode Simulation::step() {
   PetscCall(PetscLogStagePush(st->output));
   Loads loads;
   PetscCall(computeLoads(comm_, s_, p_.tank_length, p_.dp, loads));
+  double fy_exchange = std::numeric_limits<double>::quiet_NaN();
+  // Momentum exchange is pairwise only for the sum form (Newton's third law holds per pair).
+  if (p_.scene == SceneType::Wedge && p_.pressure_gradient == static_cast<int>(GradientForm::Sum))
+    PetscCall(exchangeForce(comm_, s_, nb_, c_, static_cast<GradientForm>(p_.pressure_gradient), fy_exchange));
   PetscCheck(loads.fluid_ymin > -(p_.wall_layers + p_.dummy_layers) * p_.dp, comm_, PETSC_ERR_FP,
              "step %d (t = %g s): a fluid particle left the tank through the bottom (y = %g m); the run is "
              "unstable, try a smaller -dt",
@@ -160,9 +165,10 @@ PetscErrorCode Simulation::step() {
   const double C = p_.scene == SceneType::Wedge ? loads.fy / (p_.rho * std::pow(p_.velocity, 3) * t_) : 0.0;
   t_hist_.push_back(t_);
   f_hist_.push_back(loads.fy);
+  fx_hist_.push_back(fy_exchange);
   pb_hist_.push_back(loads.p_bottom);
   summary_.front = loads.front;
-  PetscCall(force_log_.row({(double)step_, t_, loads.fy, C, loads.p_bottom, loads.front, (double)stats.iterations}, 6));
+  PetscCall(force_log_.row({(double)step_, t_, loads.fy, C, fy_exchange, loads.p_bottom, loads.front, (double)stats.iterations}, 7));
   PetscCall(PetscLogStagePop());
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -204,6 +210,7 @@ PetscErrorCode Simulation::finish() {
   if (p_.scene == SceneType::Wedge) {
     const double ts = p_.tSeparation();
     summary_.fit = fitForce(t_hist_, f_hist_, p_.rho, p_.velocity, p_.window_start * ts, p_.window_end * ts);
+    summary_.fit_exchange = fitForce(t_hist_, fx_hist_, p_.rho, p_.velocity, p_.window_start * ts, p_.window_end * ts);
   }
   {
     double sum = 0;
@@ -259,6 +266,8 @@ PetscErrorCode Simulation::writeSummary() {
     j.add("force_coefficient_raw", f.raw);
     j.add("force_quadratic", f.quadratic);
     j.add("force_oscillation", f.oscillation);
+    j.add("exchange_force_coefficient", summary_.fit_exchange.coefficient);
+    j.add("exchange_force_coefficient_raw", summary_.fit_exchange.raw);
     j.add("mlm", reference::mlm(b));
     j.add("wagner", reference::wagner(b));
     j.add("von_karman", reference::vonKarman(b));
@@ -283,10 +292,11 @@ PetscErrorCode Simulation::writeSummary() {
     const ForceFit &f = summary_.fit;
     PetscCall(PetscPrintf(comm_,
                           "force coefficient C = F/(rho V^3 t) over [%.3f, %.3f] s (%d samples):\n"
-                          "  fitted (slamming part) %.4f   raw mean %.4f   oscillation %.3f\n"
+                          "  fitted (slamming part) %.4f   raw mean %.4f   oscillation %.3f   (momentum exchange: fitted %.4f, raw %.4f)\n"
                           "  MLM %.4f (error %+.1f%%)   exact similarity %.4f   paper MPS %.2f   Wagner %.3f   von Karman %.3f\n",
                           p_.window_start * p_.tSeparation(), p_.window_end * p_.tSeparation(), f.samples,
-                          f.coefficient, f.raw, f.oscillation, reference::mlm(b),
+                          f.coefficient, f.raw, f.oscillation, summary_.fit_exchange.coefficient,
+                          summary_.fit_exchange.raw, reference::mlm(b),
                           100 * (f.coefficient / reference::mlm(b) - 1), reference::exactSimilarity(b),
                           reference::paperMps(b), reference::wagner(b), reference::vonKarman(b)));
   }

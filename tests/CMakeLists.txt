@@ -22,6 +22,7 @@ mpswedge_catch_test(scene "[scene]" 1)
 mpswedge_catch_test(ppe "[ppe]" 1)
 mpswedge_catch_test(hydrostatic "[hydrostatic]" 1)
 mpswedge_catch_test(wedge45 "[wedge45]" 1)
+set_tests_properties(wedge45 hydrostatic PROPERTIES TIMEOUT 1200)
 
 # Bad input: the program must exit non-zero with a message naming the option and the range.
 function(mpswedge_bad_input name pattern)

@@ -66,11 +66,13 @@ TEST_CASE("gradient of a linear field is exact in the interior", "[operators]") 
   const double a = 3.7e3, b = -1.9e3, p0 = 5e4;
   std::vector<double> P(s.size()), gx, gy;
   for (std::size_t i = 0; i < s.size(); ++i) P[i] = p0 + a * s.x[i] + b * s.y[i];
-  pressureGradient(s, nb, c, P, gx, gy);
-  for (std::size_t i = 0; i < s.owned; ++i) {
-    if (!interior(s, i)) continue;
-    CHECK(gx[i] == Approx(a).epsilon(1e-11));
-    CHECK(gy[i] == Approx(b).epsilon(1e-11));
+  for (GradientForm form : {GradientForm::Sum, GradientForm::Min}) {
+    pressureGradient(s, nb, c, P, form, gx, gy);
+    for (std::size_t i = 0; i < s.owned; ++i) {
+      if (!interior(s, i)) continue;
+      CHECK(gx[i] == Approx(a).epsilon(1e-11));
+      CHECK(gy[i] == Approx(b).epsilon(1e-11));
+    }
   }
 }
 

@@ -25,9 +25,9 @@ TEST_CASE("PPE solve reproduces a manufactured pressure field", "[ppe]") {
   laplacian(s, nb, c, phi, source);
 
   PressureSolver ppe;
-  REQUIRE(ppe.setup(PETSC_COMM_WORLD) == 0);
+  REQUIRE(ppe.setup(PETSC_COMM_WORLD, WallPressure::Poisson, 1000, 9.81) == 0);
   std::vector<PetscInt> rows;
-  REQUIRE(ppe.numberUnknowns(s, rows) == 0);
+  REQUIRE(ppe.numberUnknowns(s, nb, c, rows) == 0);
   REQUIRE(ppe.assemble(s, nb, c, source, rows) == 0);
   PressureSolveStats stats;
   REQUIRE(ppe.solve(s, stats) == 0);

@@ -29,9 +29,11 @@ TEST_CASE("hydrostatic tank: bottom pressure settles to rho g d", "[hydrostatic]
   PetscOptionsClear(NULL);
 }
 
-TEST_CASE("wedge45 at dp 0.02: slamming coefficient against the paper", "[wedge45]") {
-  // dt scaled with dp from the paper's 0.0002 s at 0.005 m (same Courant number).
-  testutil::setOptions("-case wedge45 -dp 0.02 -dt 0.0008 -output_dir test_out/wedge45 -progress_interval 50");
+TEST_CASE("wedge45 at dp 0.01: slamming coefficient against the paper", "[wedge45]") {
+  // The issue asks for dp 0.02; there the window [0.2, 0.9] t_sep holds 1-6 particle spacings
+  // of penetration and the coefficient is noise-dominated (docs/validation.md), so the test
+  // runs at dp 0.01 with dt scaled from the paper's 0.0002 s at 0.005 m (same Courant number).
+  testutil::setOptions("-case wedge45 -dp 0.01 -dt 0.0004 -output_dir test_out/wedge45 -progress_interval 100");
   Simulation sim(PETSC_COMM_WORLD);
   REQUIRE(sim.run() == 0);
   const auto &f = sim.summary().fit;

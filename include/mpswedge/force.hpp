@@ -2,6 +2,9 @@
 // slamming-coefficient fit of a force history.
 #pragma once
 
+#include "mpswedge/kernel.hpp"
+#include "mpswedge/neighbours.hpp"
+#include "mpswedge/operators.hpp"
 #include "mpswedge/particles.hpp"
 #include "mpswedge/petsc_compat.hpp"
 
@@ -18,6 +21,12 @@ struct Loads {
 
 // F = -sum P ds n over the wedge's first-kind wall particles (n points into the water).
 PetscErrorCode computeLoads(MPI_Comm comm, const ParticleStore &s, double tank_length, double dp, Loads &loads);
+
+// Cross-check of Fy by momentum exchange: the vertical force the wedge's wall particles exert
+// on the fluid through the pressure-gradient model, with the sign reversed (Newton's third
+// law). Equals Fy when the wall pressures are consistent with what the fluid feels.
+PetscErrorCode exchangeForce(MPI_Comm comm, const ParticleStore &s, const NeighbourList &nb,
+                             const LatticeConstants &c, GradientForm form, double &fy);
 
 struct ForceFit {
   double raw = 0;          // mean of F / (rho V^3 t) over the window (gravity included)

@@ -25,9 +25,13 @@ void detectSurface(ParticleStore &s, const NeighbourList &nb, const LatticeConst
 // |<F>_i|, the neighbour-asymmetry measure, for one owned particle.
 double asymmetry(const ParticleStore &s, const NeighbourList &nb, std::size_t i, const LatticeConstants &c);
 
-// <grad P>_i = D/n0 sum_j (P_j + P_i)/|r_ij|^2 (r_j - r_i) W(r_ij) over fluid and wall neighbours.
+// <grad P>_i = D/n0 sum_j (P_j + P_i)/|r_ij|^2 (r_j - r_i) W(r_ij) over fluid and wall neighbours
+// (Sum, the paper's eq. 4), or with P_j - P_min,i in place of P_j + P_i (Min, Koshizuka & Oka
+// 1996, P_min,i the smallest pressure around i): see docs/method.md for when each is used.
+enum class GradientForm { Sum = 0, Min = 1 };
 void pressureGradient(const ParticleStore &s, const NeighbourList &nb, const LatticeConstants &c,
-                      const std::vector<double> &P, std::vector<double> &gx, std::vector<double> &gy);
+                      const std::vector<double> &P, GradientForm form, std::vector<double> &gx,
+                      std::vector<double> &gy);
 
 // <lap phi>_i = 2D/(n0 lambda) sum_j (phi_j - phi_i) W(r_ij), radius re_lap, every neighbour.
 // n0 here is the lattice number density at radius re_lap, so that the operator is exact on

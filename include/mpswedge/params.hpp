@@ -11,6 +11,8 @@ namespace mpswedge {
 
 enum class SceneType { Wedge, Hydrostatic, DamBreak };
 enum class Placement { Lattice, Conforming };
+// How first-kind wall particles take their pressure inside the PPE (docs/method.md).
+enum class WallPressure { Poisson = 0, Neumann = 1 };
 
 struct Params {
   std::string case_name;   // name of the case (file stem)
@@ -35,9 +37,11 @@ struct Params {
 
   // Pressure Poisson equation and stabilisation.
   double ppe_gamma = 0.01;
+  WallPressure wall_pressure = WallPressure::Neumann;
+  int pressure_gradient = 1;  // GradientForm: 0 sum (paper eq. 4), 1 min (Koshizuka & Oka)
   double surface_alpha = 0.9, surface_beta = 0.97, surface_beta_low = 0.8;
   PetscBool clamp_negative_pressure = PETSC_TRUE;
-  double collision_distance = 0.5, collision_restitution = 0.2;  // distance in units of dp
+  double collision_distance = 0.8, collision_restitution = 0.2;  // distance in units of dp
   double cfl_max = 0.25;
 
   // Force fit window, in units of Wagner's t_sep.

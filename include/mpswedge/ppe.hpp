@@ -1,7 +1,10 @@
 // The pressure Poisson equation: one MATMPIAIJ over the fluid and first-kind wall particles
 // not on the free surface (P = 0 there), assembled straight into CSR from the neighbour
-// list (so preallocation is exact), solved with KSP under the options prefix "ppe_"
-// (default CG + BoomerAMG). The matrix is -<lap>, symmetric positive definite.
+// list (so preallocation is exact), solved with KSP under the options prefix "ppe_".
+// Fluid rows are -<lap P> = -source. Wall rows are either the same (Poisson: the matrix is
+// symmetric positive definite, default CG + BoomerAMG) or the discrete Neumann condition
+// P_w - sum_f W P_f / sum_f W = rho g.(r_w - r_f) averaged (Neumann: not symmetric,
+// default GMRES + BoomerAMG). docs/method.md says why Neumann is the default.
 #pragma once
 
 #include "mpswedge/kernel.hpp"
@@ -29,11 +32,13 @@ class PressureSolver {
   ~PressureSolver();
 
   // Creates the KSP and reads the -ppe_ options (so misspelt ones are caught at start-up).
-  PetscErrorCode setup(MPI_Comm comm);
+  PetscErrorCode setup(MPI_Comm comm, WallPressure wall_rows, double rho, double gravity);
 
   // Global row of every owned unknown (fluid or wall, not surface), -1 elsewhere; entries
   // for ghosts are left -1 for the halo exchange to fill from their owners. Collective.
-  PetscErrorCode numberUnknowns(const ParticleStore &s, std::vector<PetscInt> &global_row);
+  // Neumann wall rows need a fluid neighbour within re_n: drier walls get P = 0.
+  PetscErrorCode numberUnknowns(const ParticleStore &s, const NeighbourList &nb, const LatticeConstants &c,
+                                std::vector<PetscInt> &global_row);
 
   // Assembles -<lap P> = -source over the unknowns; `source` has one entry per owned
   // particle, `global_row` one per stored particle (owned and ghost).
@@ -52,6 +57,9 @@ class PressureSolver {
   Mat A_ = nullptr;
   Vec b_ = nullptr, x_ = nullptr;
   PetscInt first_row_ = 0;
+  std::vector<PetscInt> row_;  // global row of each owned particle in the last assembly, -1: none
+  WallPressure wall_rows_ = WallPressure::Poisson;
+  double rho_ = 1000, gravity_ = 0;
   PetscInt nlocal_ = 0;
 };
 

@@ -20,6 +20,7 @@ struct RunSummary {
   long particles = 0, steps = 0;
   double wall_seconds = 0, ppe_iterations_mean = 0;
   ForceFit fit;
+  ForceFit fit_exchange;  // the same fit of the momentum-exchange force
   double bottom_pressure = 0;  // time mean over the last quarter of the run
   double front = 0;            // surge front at the end
 };
@@ -62,7 +63,7 @@ class Simulation {
   PetscInt step_ = 0, nsteps_ = 0;
   double t_ = 0, wall_start_ = 0;
   long ppe_its_total_ = 0;
-  std::vector<double> t_hist_, f_hist_, pb_hist_;
+  std::vector<double> t_hist_, f_hist_, fx_hist_, pb_hist_;
   std::vector<double> work_a_, work_b_, source_;
   std::vector<PetscInt> global_row_;
 };
