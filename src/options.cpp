@@ -242,7 +242,7 @@ PetscErrorCode processOptions(MPI_Comm comm, Params &p) {
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-PetscErrorCode checkUnusedOptions(MPI_Comm comm, const Params &) {
+PetscErrorCode checkUnusedOptions(MPI_Comm comm, PetscBool after_first_solve) {
   PetscInt n;
   char **names, **values;
   PetscFunctionBeginUser;
@@ -250,6 +250,9 @@ PetscErrorCode checkUnusedOptions(MPI_Comm comm, const Params &) {
   std::string bad;
   for (PetscInt i = 0; i < n; ++i) {
     const std::string key = names[i];
+    // KSP reads some of its options only inside KSPSolve (-ppe_ksp_view, -ppe_ksp_converged_reason):
+    // those are checked once the first solve has run.
+    if (!after_first_solve && key.rfind("ppe_", 0) == 0) continue;
     auto it = g_case_keys.find(key);
     bad += "-" + key + (it != g_case_keys.end() ? " (in case file " + it->second + ")" : "") + " ";
   }

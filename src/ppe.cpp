@@ -47,6 +47,20 @@ PetscErrorCode PressureSolver::setup(MPI_Comm comm, WallPressure wall_rows, doub
   // initial guess, so few iterations are needed once the flow is established.
   PetscCall(KSPSetTolerances(ksp_, 1e-8, 1e-30, PETSC_DEFAULT, 500));
   PetscCall(KSPSetInitialGuessNonzero(ksp_, PETSC_TRUE));
+  // BoomerAMG defaults for these 2D particle Laplacians (about 50 entries a row), measured in
+  // docs/validation.md ("PPE solver"): HMIS coarsening with ext+i interpolation, P_max 4,
+  // one level of aggressive coarsening and strong threshold 0.5 cut the set-up cost, which
+  // dominates because the operator changes every step. Options on the command line win.
+  const char *amg[][2] = {{"-ppe_pc_hypre_boomeramg_coarsen_type", "HMIS"},
+                          {"-ppe_pc_hypre_boomeramg_interp_type", "ext+i"},
+                          {"-ppe_pc_hypre_boomeramg_P_max", "4"},
+                          {"-ppe_pc_hypre_boomeramg_agg_nl", "1"},
+                          {"-ppe_pc_hypre_boomeramg_strong_threshold", "0.5"}};
+  for (const auto &o : amg) {
+    PetscBool set;
+    PetscCall(PetscOptionsHasName(NULL, NULL, o[0], &set));
+    if (!set) PetscCall(PetscOptionsSetValue(NULL, o[0], o[1]));
+  }
   PetscCall(KSPSetFromOptions(ksp_));
   PetscFunctionReturn(PETSC_SUCCESS);
 }

@@ -58,7 +58,7 @@ PetscErrorCode Simulation::setup() {
     PetscCall(PetscLogStagePop());
     PetscFunctionReturn(PETSC_SUCCESS);
   }
-  PetscCall(checkUnusedOptions(comm_, p_));
+  PetscCall(checkUnusedOptions(comm_, PETSC_FALSE));
   PetscCallMPI(MPI_Comm_size(comm_, &size));
   PetscCheck(size == 1, comm_, PETSC_ERR_SUP,
              "this build runs on one MPI rank; the domain decomposition is not in it yet (got %d ranks)",
@@ -138,6 +138,7 @@ PetscErrorCode Simulation::step() {
   }
   PetscCall(PetscLogStagePop());
   ppe_its_total_ += stats.iterations;
+  if (step_ == 1) PetscCall(checkUnusedOptions(comm_, PETSC_TRUE));
 
   PetscCall(PetscLogStagePush(st->operators));
   int finite = 1;

@@ -64,6 +64,7 @@ struct Params {
 PetscErrorCode processOptions(MPI_Comm comm, Params &p);
 
 // Stops with an error naming every option that was given but never used (misspelt ones).
-PetscErrorCode checkUnusedOptions(MPI_Comm comm, const Params &p);
+// Before the first pressure solve, -ppe_ options are left for that solve to read.
+PetscErrorCode checkUnusedOptions(MPI_Comm comm, PetscBool after_first_solve);
 
 }  // namespace mpswedge
