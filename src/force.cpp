@@ -40,7 +40,7 @@ PetscErrorCode computeLoads(MPI_Comm comm, const ParticleStore &s, double tank_l
 }
 
 PetscErrorCode exchangeForce(MPI_Comm comm, const ParticleStore &s, const NeighbourList &nb,
-                             const LatticeConstants &c, GradientForm form, double &fy) {
+                             const LatticeConstants &c, double &fy) {
   PetscFunctionBeginUser;
   const double re2 = c.re_n * c.re_n, l0 = c.l0;
   double sum = 0;
@@ -50,21 +50,10 @@ PetscErrorCode exchangeForce(MPI_Comm comm, const ParticleStore &s, const Neighb
     if (!s.isWall(w) || s.body[w] != static_cast<int>(Body::Wedge)) continue;
     for (std::size_t k = nb.begin(w); k < nb.end(w); ++k) {
       const std::size_t i = nb.index[k];
-      if (!s.isFluid(i) || i >= s.owned) continue;
+      if (!s.isFluid(i)) continue;  // owned or ghost: each pair counted once, by its wall particle
       const double dx = s.x[w] - s.x[i], dy = s.y[w] - s.y[i], r2 = dx * dx + dy * dy;
       if (r2 >= re2 || r2 == 0) continue;
-      double base = s.p[i];
-      if (form == GradientForm::Min) {
-        double pmin = s.p[i];
-        for (std::size_t q = nb.begin(i); q < nb.end(i); ++q) {
-          const std::size_t j = nb.index[q];
-          if (s.isDummy(j)) continue;
-          const double ex = s.x[j] - s.x[i], ey = s.y[j] - s.y[i];
-          if (ex * ex + ey * ey < re2) pmin = std::min(pmin, s.p[j]);
-        }
-        base = -pmin;
-      }
-      sum += l0 * l0 * 2.0 / c.n0 * (s.p[w] + base) / r2 * dy * kernel(std::sqrt(r2), c.re_n);
+      sum += l0 * l0 * 2.0 / c.n0 * (s.p[w] + s.p[i]) / r2 * dy * kernel(std::sqrt(r2), c.re_n);
     }
   }
   PetscCallMPI(MPI_Allreduce(&sum, &fy, 1, MPI_DOUBLE, MPI_SUM, comm));

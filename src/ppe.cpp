@@ -96,6 +96,17 @@ PetscErrorCode PressureSolver::assemble(const ParticleStore &s, const NeighbourL
   std::vector<std::pair<PetscInt, PetscScalar>> row;
   std::vector<PetscScalar> rhs;
   rhs.reserve(nlocal_);
+  // Appends the diagonal, then the row in column order (MatCreateMPIAIJWithArrays wants sorted rows).
+  auto finishRow = [&](PetscInt diag_col, double diag, double b) {
+    row.emplace_back(diag_col, diag);
+    std::sort(row.begin(), row.end());
+    for (const auto &e : row) {
+      ja.push_back(e.first);
+      va.push_back(e.second);
+    }
+    ia.push_back(static_cast<PetscInt>(ja.size()));
+    rhs.push_back(b);
+  };
   for (std::size_t i = 0; i < s.owned; ++i) {
     if (global_row[i] < 0) continue;
     row.clear();
@@ -116,14 +127,7 @@ PetscErrorCode PressureSolver::assemble(const ParticleStore &s, const NeighbourL
         if (global_row[j] >= 0) row.emplace_back(global_row[j], -a);
         b += a * rho_ * gravity_ * dy;  // g.(r_w - r_f) = -g (y_w - y_f) = g dy
       }
-      row.emplace_back(global_row[i], diag);
-      std::sort(row.begin(), row.end());
-      for (const auto &e : row) {
-        ja.push_back(e.first);
-        va.push_back(e.second);
-      }
-      ia.push_back(static_cast<PetscInt>(ja.size()));
-      rhs.push_back(b);
+      finishRow(global_row[i], diag, b);
       continue;
     }
     for (std::size_t k = nb.begin(i); k < nb.end(i); ++k) {
@@ -135,14 +139,7 @@ PetscErrorCode PressureSolver::assemble(const ParticleStore &s, const NeighbourL
       diag += a;                                   // surface neighbours: P_j = 0 (Dirichlet)
       if (global_row[j] >= 0) row.emplace_back(global_row[j], -a);
     }
-    row.emplace_back(global_row[i], diag);
-    std::sort(row.begin(), row.end());
-    for (const auto &e : row) {
-      ja.push_back(e.first);
-      va.push_back(e.second);
-    }
-    ia.push_back(static_cast<PetscInt>(ja.size()));
-    rhs.push_back(-source[i]);
+    finishRow(global_row[i], diag, -source[i]);
   }
   PetscCall(MatDestroy(&A_));
   PetscCall(VecDestroy(&b_));

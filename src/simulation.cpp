@@ -158,7 +158,7 @@ PetscErrorCode Simulation::step() {
   double fy_exchange = std::numeric_limits<double>::quiet_NaN();
   // Momentum exchange is pairwise only for the sum form (Newton's third law holds per pair).
   if (p_.scene == SceneType::Wedge && p_.pressure_gradient == static_cast<int>(GradientForm::Sum))
-    PetscCall(exchangeForce(comm_, s_, nb_, c_, static_cast<GradientForm>(p_.pressure_gradient), fy_exchange));
+    PetscCall(exchangeForce(comm_, s_, nb_, c_, fy_exchange));
   PetscCheck(loads.fluid_ymin > -(p_.wall_layers + p_.dummy_layers) * p_.dp, comm_, PETSC_ERR_FP,
              "step %d (t = %g s): a fluid particle left the tank through the bottom (y = %g m); the run is "
              "unstable, try a smaller -dt",

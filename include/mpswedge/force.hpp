@@ -4,7 +4,6 @@
 
 #include "mpswedge/kernel.hpp"
 #include "mpswedge/neighbours.hpp"
-#include "mpswedge/operators.hpp"
 #include "mpswedge/particles.hpp"
 #include "mpswedge/petsc_compat.hpp"
 
@@ -24,9 +23,10 @@ PetscErrorCode computeLoads(MPI_Comm comm, const ParticleStore &s, double tank_l
 
 // Cross-check of Fy by momentum exchange: the vertical force the wedge's wall particles exert
 // on the fluid through the pressure-gradient model, with the sign reversed (Newton's third
-// law). Equals Fy when the wall pressures are consistent with what the fluid feels.
+// law). Equals Fy when the wall pressures are consistent with what the fluid feels. Only
+// the sum gradient (P_j + P_i) is pairwise, so this is defined for it alone.
 PetscErrorCode exchangeForce(MPI_Comm comm, const ParticleStore &s, const NeighbourList &nb,
-                             const LatticeConstants &c, GradientForm form, double &fy);
+                             const LatticeConstants &c, double &fy);
 
 struct ForceFit {
   double raw = 0;          // mean of F / (rho V^3 t) over the window (gravity included)
