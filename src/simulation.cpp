@@ -97,14 +97,14 @@ PetscErrorCode Simulation::searchNeighbours() {
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+// One semi-implicit MPS step; each phase is its own PETSc log stage.
 PetscErrorCode Simulation::step() {
   Stages *st;
-  PressureSolveStats stats;
+  PetscInt its = 0;
   PetscFunctionBeginUser;
   PetscCall(stages(&st));
   ++step_;
   t_ = step_ * p_.dt;
-
   PetscCall(PetscLogStagePush(st->operators));
   predict(s_, nb_, c_, p_, work_a_, work_b_);  // previous list: see motion.hpp
   PetscCall(PetscLogStagePop());
@@ -114,15 +114,7 @@ PetscErrorCode Simulation::step() {
   PetscCall(PetscLogStagePop());
 
   PetscCall(PetscLogStagePush(st->operators));
-  collide(s_, nb_, p_);
-  numberDensity(s_, nb_, c_.re_n);
-  detectSurface(s_, nb_, c_, {p_.surface_beta_low, p_.surface_beta, p_.surface_alpha});
-  velocityDivergence(s_, nb_, c_, work_a_);
-  // Mixed source (Lee et al. 2011): divergence of u* and deviation of n* from n0.
-  source_.resize(s_.owned);
-  const double g = p_.ppe_gamma;
-  for (std::size_t i = 0; i < s_.owned; ++i)
-    source_[i] = (1 - g) * p_.rho / p_.dt * work_a_[i] - g * p_.rho / (p_.dt * p_.dt) * (s_.n[i] - c_.n0) / c_.n0;
+  PetscCall(pressureSource());
   PetscCall(PetscLogStagePop());
 
   PetscCall(PetscLogStagePush(st->assembly));
@@ -131,16 +123,47 @@ PetscErrorCode Simulation::step() {
   PetscCall(PetscLogStagePop());
 
   PetscCall(PetscLogStagePush(st->solve));
+  PetscCall(solvePressure(its));
+  PetscCall(PetscLogStagePop());
+
+  PetscCall(PetscLogStagePush(st->operators));
+  correct(s_, nb_, c_, p_, work_a_, work_b_);
+  PetscCall(PetscLogStagePop());
+
+  PetscCall(PetscLogStagePush(st->output));
+  PetscCall(recordLoads(its));
+  PetscCall(PetscLogStagePop());
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+// Collisions at the predicted positions, then n*, the free surface and the mixed source
+// (Lee et al. 2011): divergence of u* and deviation of n* from n0.
+PetscErrorCode Simulation::pressureSource() {
+  PetscFunctionBeginUser;
+  collide(s_, nb_, p_);
+  numberDensity(s_, nb_, c_.re_n);
+  detectSurface(s_, nb_, c_, {p_.surface_beta_low, p_.surface_beta, p_.surface_alpha});
+  velocityDivergence(s_, nb_, c_, work_a_);
+  source_.resize(s_.owned);
+  const double g = p_.ppe_gamma;
+  for (std::size_t i = 0; i < s_.owned; ++i)
+    source_[i] = (1 - g) * p_.rho / p_.dt * work_a_[i] - g * p_.rho / (p_.dt * p_.dt) * (s_.n[i] - c_.n0) / c_.n0;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+// KSP solve, then the checks that stop a broken run at the step where it broke, and the
+// negative-pressure clamp.
+PetscErrorCode Simulation::solvePressure(PetscInt &iterations) {
+  PressureSolveStats stats;
+  PetscFunctionBeginUser;
   {
     PetscErrorCode ierr = ppe_.solve(s_, stats);
     PetscCheck(ierr == 0, comm_, PETSC_ERR_NOT_CONVERGED,
                "step %d (t = %g s): the pressure solve failed (see above); try a smaller -dt", (int)step_, t_);
   }
-  PetscCall(PetscLogStagePop());
+  iterations = stats.iterations;
   ppe_its_total_ += stats.iterations;
   if (step_ == 1) PetscCall(checkUnusedOptions(comm_, PETSC_TRUE));
-
-  PetscCall(PetscLogStagePush(st->operators));
   int finite = 1;
   for (std::size_t i = 0; i < s_.owned; ++i) {
     if (!std::isfinite(s_.p[i])) finite = 0;
@@ -149,28 +172,30 @@ PetscErrorCode Simulation::step() {
   PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &finite, 1, MPI_INT, MPI_MIN, comm_));
   PetscCheck(finite, comm_, PETSC_ERR_FP, "step %d (t = %g s): the pressure is NaN or Inf; try a smaller -dt",
              (int)step_, t_);
-  correct(s_, nb_, c_, p_, work_a_, work_b_);
-  PetscCall(PetscLogStagePop());
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
 
-  PetscCall(PetscLogStagePush(st->output));
+// Loads on the wedge and the tank, one row of force.csv.
+PetscErrorCode Simulation::recordLoads(PetscInt iterations) {
   Loads loads;
+  PetscFunctionBeginUser;
   PetscCall(computeLoads(comm_, s_, p_.tank_length, p_.dp, loads));
-  double fy_exchange = std::numeric_limits<double>::quiet_NaN();
-  // Momentum exchange is pairwise only for the sum form (Newton's third law holds per pair).
-  if (p_.scene == SceneType::Wedge && p_.pressure_gradient == static_cast<int>(GradientForm::Sum))
-    PetscCall(exchangeForce(comm_, s_, nb_, c_, fy_exchange));
   PetscCheck(loads.fluid_ymin > -(p_.wall_layers + p_.dummy_layers) * p_.dp, comm_, PETSC_ERR_FP,
              "step %d (t = %g s): a fluid particle left the tank through the bottom (y = %g m); the run is "
              "unstable, try a smaller -dt",
              (int)step_, t_, loads.fluid_ymin);
+  double fy_exchange = std::numeric_limits<double>::quiet_NaN();
+  // Momentum exchange is pairwise only for the sum form (Newton's third law holds per pair).
+  if (p_.scene == SceneType::Wedge && p_.pressure_gradient == static_cast<int>(GradientForm::Sum))
+    PetscCall(exchangeForce(comm_, s_, nb_, c_, fy_exchange));
   const double C = p_.scene == SceneType::Wedge ? loads.fy / (p_.rho * std::pow(p_.velocity, 3) * t_) : 0.0;
   t_hist_.push_back(t_);
   f_hist_.push_back(loads.fy);
   fx_hist_.push_back(fy_exchange);
   pb_hist_.push_back(loads.p_bottom);
   summary_.front = loads.front;
-  PetscCall(force_log_.row({(double)step_, t_, loads.fy, C, fy_exchange, loads.p_bottom, loads.front, (double)stats.iterations}, 7));
-  PetscCall(PetscLogStagePop());
+  PetscCall(force_log_.row(
+      {(double)step_, t_, loads.fy, C, fy_exchange, loads.p_bottom, loads.front, (double)iterations}, 7));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 

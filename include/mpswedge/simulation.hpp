@@ -47,6 +47,9 @@ class Simulation {
 
  private:
   PetscErrorCode searchNeighbours();
+  PetscErrorCode pressureSource();
+  PetscErrorCode solvePressure(PetscInt &iterations);
+  PetscErrorCode recordLoads(PetscInt iterations);
   PetscErrorCode progress(double elapsed);
   PetscErrorCode writeSummary();
   PetscErrorCode writeParticlesCsv();
