@@ -13,11 +13,9 @@ TEST_CASE("PPE solve reproduces a manufactured pressure field", "[ppe]") {
   const double dp = 0.02;
   const int nx = 30, ny = 20;
   auto s = testutil::lattice(nx, ny, dp);
-  const auto c = latticeConstants(dp, 2.1, 4.0);
-  NeighbourList nb;
-  REQUIRE(buildNeighbourList(s, c.re_lap, nb));
-  numberDensity(s, nb, c.re_n);
-  detectSurface(s, nb, c, {});
+  const auto rest = testutil::detectAtRest(s, dp);
+  const auto &c = rest.c;
+  const auto &nb = rest.nb;
   std::vector<double> phi(s.size());
   for (std::size_t i = 0; i < s.size(); ++i)
     phi[i] = s.surface[i] ? 0.0 : 1e4 * (1 + std::sin(3 * s.x[i]) * std::cos(2 * s.y[i]) + s.x[i] * s.y[i]);

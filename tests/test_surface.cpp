@@ -12,11 +12,7 @@ TEST_CASE("surface detection marks exactly the outer layer of a free block", "[s
   const double dp = 0.03;
   const int nx = 17, ny = 11;
   auto s = testutil::lattice(nx, ny, dp);
-  const auto c = latticeConstants(dp, 2.1, 4.0);
-  NeighbourList nb;
-  REQUIRE(buildNeighbourList(s, c.re_lap, nb));
-  numberDensity(s, nb, c.re_n);
-  detectSurface(s, nb, c, {});
+  testutil::detectAtRest(s, dp);
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < nx; ++i) {
       const bool outer = i == 0 || j == 0 || i == nx - 1 || j == ny - 1;
@@ -35,11 +31,7 @@ TEST_CASE("water at rest in the tank: the surface is exactly its top row", "[sur
   p.dp = 0.02;
   ParticleStore s;
   buildScene(p, s);
-  const auto c = latticeConstants(p.dp, 2.1, 4.0);
-  NeighbourList nb;
-  REQUIRE(buildNeighbourList(s, c.re_lap, nb));
-  numberDensity(s, nb, c.re_n);
-  detectSurface(s, nb, c, {});
+  testutil::detectAtRest(s, p.dp);
   int top = 0;
   for (std::size_t i = 0; i < s.owned; ++i) {
     if (!s.isFluid(i)) continue;

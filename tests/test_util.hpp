@@ -2,6 +2,7 @@
 #pragma once
 
 #include "mpswedge/neighbours.hpp"
+#include "mpswedge/operators.hpp"
 #include "mpswedge/particles.hpp"
 #include "mpswedge/simulation.hpp"
 
@@ -18,6 +19,19 @@ inline mpswedge::ParticleStore lattice(int nx, int ny, double dp) {
       s.add(j * nx + i, mpswedge::Kind::Fluid, mpswedge::Body::None, (i + 0.5) * dp, (j + 0.5) * dp);
   s.owned = s.size();
   return s;
+}
+
+// Number density and free-surface flags of a scene at rest, with the paper's radii.
+struct SceneAtRest {
+  mpswedge::LatticeConstants c;
+  mpswedge::NeighbourList nb;
+};
+inline SceneAtRest detectAtRest(mpswedge::ParticleStore &s, double dp) {
+  SceneAtRest r{mpswedge::latticeConstants(dp, 2.1, 4.0), {}};
+  REQUIRE(mpswedge::buildNeighbourList(s, r.c.re_lap, r.nb));
+  mpswedge::numberDensity(s, r.nb, r.c.re_n);
+  mpswedge::detectSurface(s, r.nb, r.c, {});
+  return r;
 }
 
 // Replaces the options database with the given string.
