@@ -67,7 +67,7 @@ std::size_t collide(ParticleStore &s, const NeighbourList &nb, const Params &p) 
 
 void correct(ParticleStore &s, const NeighbourList &nb, const LatticeConstants &c, const Params &p,
              std::vector<double> &gx, std::vector<double> &gy) {
-  pressureGradient(s, nb, c, s.p, static_cast<GradientForm>(p.pressure_gradient), gx, gy);
+  pressureGradient(s, nb, c, s.p, p.pressure_gradient, gx, gy);
   const double k = p.dt / p.rho;
   for (std::size_t i = 0; i < s.owned; ++i) {
     if (!s.isFluid(i)) continue;

@@ -166,7 +166,7 @@ PetscErrorCode processOptions(MPI_Comm comm, Params &p) {
   p.scene = static_cast<SceneType>(scene);
   p.placement = static_cast<Placement>(placement);
   p.wall_pressure = static_cast<WallPressure>(wall_pressure);
-  p.pressure_gradient = static_cast<int>(gradient);
+  p.pressure_gradient = static_cast<GradientForm>(gradient);
   p.output_dir = outdir[0] ? outdir : "out/" + p.case_name;
   if (p.water_length <= 0) p.water_length = p.tank_length;
 

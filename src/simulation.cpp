@@ -186,7 +186,7 @@ PetscErrorCode Simulation::recordLoads(PetscInt iterations) {
              (int)step_, t_, loads.fluid_ymin);
   double fy_exchange = std::numeric_limits<double>::quiet_NaN();
   // Momentum exchange is pairwise only for the sum form (Newton's third law holds per pair).
-  if (p_.scene == SceneType::Wedge && p_.pressure_gradient == static_cast<int>(GradientForm::Sum))
+  if (p_.scene == SceneType::Wedge && p_.pressure_gradient == GradientForm::Sum)
     PetscCall(exchangeForce(comm_, s_, nb_, c_, fy_exchange));
   const double C = p_.scene == SceneType::Wedge ? loads.fy / (p_.rho * std::pow(p_.velocity, 3) * t_) : 0.0;
   t_hist_.push_back(t_);

@@ -5,6 +5,7 @@
 
 #include "mpswedge/kernel.hpp"
 #include "mpswedge/neighbours.hpp"
+#include "mpswedge/params.hpp"
 #include "mpswedge/particles.hpp"
 
 #include <vector>
@@ -28,7 +29,7 @@ double asymmetry(const ParticleStore &s, const NeighbourList &nb, std::size_t i,
 // <grad P>_i = D/n0 sum_j (P_j + P_i)/|r_ij|^2 (r_j - r_i) W(r_ij) over fluid and wall neighbours
 // (Sum, the paper's eq. 4), or with P_j - P_min,i in place of P_j + P_i (Min, Koshizuka & Oka
 // 1996, P_min,i the smallest pressure around i): see docs/method.md for when each is used.
-enum class GradientForm { Sum = 0, Min = 1 };
+// GradientForm is declared in params.hpp, beside the option that selects it.
 void pressureGradient(const ParticleStore &s, const NeighbourList &nb, const LatticeConstants &c,
                       const std::vector<double> &P, GradientForm form, std::vector<double> &gx,
                       std::vector<double> &gy);

@@ -13,6 +13,8 @@ enum class SceneType { Wedge, Hydrostatic, DamBreak };
 enum class Placement { Lattice, Conforming };
 // How first-kind wall particles take their pressure inside the PPE (docs/method.md).
 enum class WallPressure { Poisson = 0, Neumann = 1 };
+// Pressure-gradient model: Sum (P_j + P_i, the paper's eq. 4) or Min (P_j - P_min, Koshizuka & Oka).
+enum class GradientForm { Sum = 0, Min = 1 };
 
 struct Params {
   std::string case_name;   // name of the case (file stem)
@@ -38,7 +40,7 @@ struct Params {
   // Pressure Poisson equation and stabilisation.
   double ppe_gamma = 0.01;
   WallPressure wall_pressure = WallPressure::Neumann;
-  int pressure_gradient = 1;  // GradientForm: 0 sum (paper eq. 4), 1 min (Koshizuka & Oka)
+  GradientForm pressure_gradient = GradientForm::Min;
   double surface_alpha = 0.9, surface_beta = 0.97, surface_beta_low = 0.8;
   PetscBool clamp_negative_pressure = PETSC_TRUE;
   double collision_distance = 0.8, collision_restitution = 0.2;  // distance in units of dp
@@ -49,8 +51,8 @@ struct Params {
 
   // Output.
   std::string output_dir;
-  PetscInt progress_interval = 0;
-  PetscBool particles_csv = PETSC_FALSE;  // write every particle's final state to particles.csv  // steps between progress lines; 0: about 20 lines per run
+  PetscInt progress_interval = 0;  // steps between progress lines; 0: about 20 lines per run
+  PetscBool particles_csv = PETSC_FALSE;  // write every particle's final state to particles.csv
 
   // Derived by processOptions.
   double tanb() const;
