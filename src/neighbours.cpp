@@ -5,29 +5,38 @@
 
 namespace mpswedge {
 
+// The visiting order of neighbours fixes the order of every floating-point sum, so it is
+// made independent of where particles sit in the store (and so of the rank count): cells
+// are aligned to the origin (cell k covers [k h, (k + 1) h)), visited row by row, and the
+// particles of a cell in id order. Owned, ghost and one-rank runs then sum identically.
 bool buildNeighbourList(const ParticleStore &s, double radius, NeighbourList &list) {
   const std::size_t n = s.size(), owned = s.owned;
   list.radius = radius;
   list.offset.assign(owned + 1, 0);
   list.index.clear();
   if (n == 0) return true;
-  double xmin = s.x[0], xmax = s.x[0], ymin = s.y[0], ymax = s.y[0];
+  const double h = radius;
+  long cxmin = 0, cxmax = 0, cymin = 0, cymax = 0;
+  std::vector<long> cx(n), cy(n);
   for (std::size_t i = 0; i < n; ++i) {
     if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) return false;
-    xmin = std::min(xmin, s.x[i]);
-    xmax = std::max(xmax, s.x[i]);
-    ymin = std::min(ymin, s.y[i]);
-    ymax = std::max(ymax, s.y[i]);
+    cx[i] = static_cast<long>(std::floor(s.x[i] / h));
+    cy[i] = static_cast<long>(std::floor(s.y[i] / h));
+    if (i == 0) {
+      cxmin = cxmax = cx[0];
+      cymin = cymax = cy[0];
+    }
+    cxmin = std::min(cxmin, cx[i]);
+    cxmax = std::max(cxmax, cx[i]);
+    cymin = std::min(cymin, cy[i]);
+    cymax = std::max(cymax, cy[i]);
   }
-  const double h = radius;
-  const long ncx = static_cast<long>((xmax - xmin) / h) + 1;
-  const long ncy = static_cast<long>((ymax - ymin) / h) + 1;
+  const long ncx = cxmax - cxmin + 1, ncy = cymax - cymin + 1;
   const std::size_t ncell = static_cast<std::size_t>(ncx * ncy);
-  // Counting sort of particles by cell.
+  // Counting sort of particles by cell, then each cell in id order.
   std::vector<std::uint32_t> cell_of(n), start(ncell + 1, 0), sorted(n);
   for (std::size_t i = 0; i < n; ++i) {
-    const long cx = static_cast<long>((s.x[i] - xmin) / h), cy = static_cast<long>((s.y[i] - ymin) / h);
-    cell_of[i] = static_cast<std::uint32_t>(cy * ncx + cx);
+    cell_of[i] = static_cast<std::uint32_t>((cy[i] - cymin) * ncx + (cx[i] - cxmin));
     ++start[cell_of[i] + 1];
   }
   for (std::size_t c = 0; c < ncell; ++c) start[c + 1] += start[c];
@@ -35,13 +44,16 @@ bool buildNeighbourList(const ParticleStore &s, double radius, NeighbourList &li
     std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
     for (std::size_t i = 0; i < n; ++i) sorted[fill[cell_of[i]]++] = static_cast<std::uint32_t>(i);
   }
+  for (std::size_t c = 0; c < ncell; ++c)
+    std::sort(sorted.begin() + start[c], sorted.begin() + start[c + 1],
+              [&](std::uint32_t a, std::uint32_t b) { return s.id[a] < s.id[b]; });
   const double r2 = radius * radius;
   list.index.reserve(owned * 56);
   for (std::size_t i = 0; i < owned; ++i) {
-    const long cx = cell_of[i] % ncx, cy = cell_of[i] / ncx;
+    const long ix = cx[i] - cxmin, iy = cy[i] - cymin;
     const double xi = s.x[i], yi = s.y[i];
-    for (long jy = std::max(0L, cy - 1); jy <= std::min(ncy - 1, cy + 1); ++jy) {
-      for (long jx = std::max(0L, cx - 1); jx <= std::min(ncx - 1, cx + 1); ++jx) {
+    for (long jy = std::max(0L, iy - 1); jy <= std::min(ncy - 1, iy + 1); ++jy) {
+      for (long jx = std::max(0L, ix - 1); jx <= std::min(ncx - 1, ix + 1); ++jx) {
         const std::size_t c = static_cast<std::size_t>(jy * ncx + jx);
         for (std::uint32_t k = start[c]; k < start[c + 1]; ++k) {
           const std::uint32_t j = sorted[k];
@@ -51,8 +63,6 @@ bool buildNeighbourList(const ParticleStore &s, double radius, NeighbourList &li
         }
       }
     }
-    // In store order: memory-friendly access and sums in an order fixed by the store alone.
-    std::sort(list.index.begin() + static_cast<long>(list.offset[i]), list.index.end());
     list.offset[i + 1] = list.index.size();
   }
   return true;

@@ -158,6 +158,7 @@ PetscErrorCode processOptions(MPI_Comm comm, Params &p) {
   PetscCall(PetscOptionsReal("-window_start", "start of the force fit window (units of t_sep), in [0, window_end)", "", p.window_start, &p.window_start, NULL));
   PetscCall(PetscOptionsReal("-window_end", "end of the force fit window (units of t_sep), in (window_start, 1.5]", "", p.window_end, &p.window_end, NULL));
   PetscCall(PetscOptionsString("-output_dir", "output directory (default out/<case>)", "", outdir, outdir, sizeof(outdir), NULL));
+  PetscCall(PetscOptionsReal("-repartition_imbalance", "repartition the cells with METIS when max/mean owned particles exceeds this, >= 1", "", p.repartition_imbalance, &p.repartition_imbalance, NULL));
   PetscCall(PetscOptionsInt("-progress_interval", "steps between progress lines, >= 0; 0: about 20 per run", "", p.progress_interval, &p.progress_interval, NULL));
   PetscCall(PetscOptionsBool("-particles_csv", "write the final state of every particle to particles.csv", "", p.particles_csv, &p.particles_csv, NULL));
   PetscOptionsEnd();
@@ -207,6 +208,8 @@ PetscErrorCode processOptions(MPI_Comm comm, Params &p) {
   PetscCheck(p.window_start >= 0 && p.window_start < p.window_end && p.window_end <= 1.5, comm,
              PETSC_ERR_USER_INPUT, "-window_start %g, -window_end %g: need 0 <= start < end <= 1.5",
              p.window_start, p.window_end);
+  PetscCheck(p.repartition_imbalance >= 1, comm, PETSC_ERR_USER_INPUT,
+             "-repartition_imbalance %g: must be >= 1 (max over mean of owned particles)", p.repartition_imbalance);
   PetscCheck(p.progress_interval >= 0, comm, PETSC_ERR_USER_INPUT, "-progress_interval %d: must be >= 0",
              (int)p.progress_interval);
 

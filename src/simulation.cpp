@@ -7,6 +7,7 @@
 
 #include <petsctime.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -16,7 +17,7 @@ namespace {
 
 // PETSc log stages, one per phase of a step, so -log_view shows where the time goes.
 struct Stages {
-  PetscLogStage setup, neighbours, operators, assembly, solve, output;
+  PetscLogStage setup, halo, neighbours, operators, assembly, solve, output;
 };
 
 PetscErrorCode stages(Stages **out) {
@@ -25,6 +26,7 @@ PetscErrorCode stages(Stages **out) {
   PetscFunctionBeginUser;
   if (!registered) {
     PetscCall(PetscLogStageRegister("Setup", &st.setup));
+    PetscCall(PetscLogStageRegister("Halo exchange", &st.halo));
     PetscCall(PetscLogStageRegister("Neighbour search", &st.neighbours));
     PetscCall(PetscLogStageRegister("Operators", &st.operators));
     PetscCall(PetscLogStageRegister("PPE assembly", &st.assembly));
@@ -60,30 +62,44 @@ PetscErrorCode Simulation::setup() {
   }
   PetscCall(checkUnusedOptions(comm_, PETSC_FALSE));
   PetscCallMPI(MPI_Comm_size(comm_, &size));
-  PetscCheck(size == 1, comm_, PETSC_ERR_SUP,
-             "this build runs on one MPI rank; the domain decomposition is not in it yet (got %d ranks)",
-             (int)size);
 
   c_ = latticeConstants(p_.dp, p_.re_density, p_.re_laplacian);
+  // Every rank builds the whole scene (ids 0..N-1) and keeps the particles of its cells.
   buildScene(p_, s_);
+  summary_.particles = static_cast<long>(s_.size());
+  PetscCall(halo_.distribute(comm_, s_, c_.re_lap, p_.tank_height, p_.repartition_imbalance));
+  PetscCall(halo_.buildGhosts(s_));
   nsteps_ = static_cast<PetscInt>(std::llround(p_.t_end / p_.dt));
-  summary_.particles = static_cast<long>(s_.owned);
-  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &summary_.particles, 1, MPI_LONG, MPI_SUM, comm_));
 
   PetscCall(makeOutputDir(comm_, p_.output_dir));
   PetscCall(force_log_.open(comm_, p_.output_dir + "/force.csv", "step,t,Fy,C,Fy_exchange,p_bottom,front,ppe_iterations"));
   PetscCall(searchNeighbours());
   numberDensity(s_, nb_, c_.re_n);
   PetscCall(PetscPrintf(comm_,
-                        "mpswedge: case %s (%s), %ld particles, dp %g m, dt %g s, %d steps to t = %g s\n"
+                        "mpswedge: case %s (%s), %ld particles on %d ranks, dp %g m, dt %g s, %d steps to t = %g s\n"
                         "  n0 %.6f, lambda/dp^2 %.6f, |F|0 %.6f\n",
-                        p_.case_name.c_str(), sceneName(p_.scene), summary_.particles, p_.dp, p_.dt,
+                        p_.case_name.c_str(), sceneName(p_.scene), summary_.particles, (int)size, p_.dp, p_.dt,
                         (int)nsteps_, p_.t_end, c_.n0, c_.lambda / (p_.dp * p_.dp), c_.f0));
   if (p_.scene == SceneType::Wedge)
     PetscCall(PetscPrintf(comm_, "  wedge: deadrise %g deg, breadth %g m, height %g m, %s placement, t_sep %.4f s\n",
                           p_.deadrise, 2 * p_.wedgeHalfBreadth(), p_.wedgeHeightValue(),
                           p_.placement == Placement::Lattice ? "lattice" : "conforming", p_.tSeparation()));
   PetscCall(PetscLogStagePop());
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode Simulation::exchange() {
+  Escape e;
+  PetscFunctionBeginUser;
+  PetscCall(halo_.migrate(s_, e));
+  PetscCheck(e.cause != 1, comm_, PETSC_ERR_FP,
+             "step %d (t = %g s): particle %lld has a NaN or Inf position; the run is unstable, try a smaller -dt",
+             (int)step_, t_, e.id);
+  PetscCheck(e.cause != 2, comm_, PETSC_ERR_FP,
+             "step %d (t = %g s): particle %lld left the tank (at x = %g m, y = %g m); the run is unstable, try a "
+             "smaller -dt",
+             (int)step_, t_, e.id, e.x, e.y);
+  PetscCall(halo_.buildGhosts(s_));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -109,6 +125,10 @@ PetscErrorCode Simulation::step() {
   predict(s_, nb_, c_, p_, work_a_, work_b_);  // previous list: see motion.hpp
   PetscCall(PetscLogStagePop());
 
+  PetscCall(PetscLogStagePush(st->halo));
+  PetscCall(exchange());
+  PetscCall(PetscLogStagePop());
+
   PetscCall(PetscLogStagePush(st->neighbours));
   PetscCall(searchNeighbours());
   PetscCall(PetscLogStagePop());
@@ -119,6 +139,7 @@ PetscErrorCode Simulation::step() {
 
   PetscCall(PetscLogStagePush(st->assembly));
   PetscCall(ppe_.numberUnknowns(s_, nb_, c_, global_row_));
+  PetscCall(halo_.refresh(s_, global_row_));
   PetscCall(ppe_.assemble(s_, nb_, c_, source_, global_row_));
   PetscCall(PetscLogStagePop());
 
@@ -126,9 +147,21 @@ PetscErrorCode Simulation::step() {
   PetscCall(solvePressure(its));
   PetscCall(PetscLogStagePop());
 
+  PetscCall(PetscLogStagePush(st->halo));
+  PetscCall(halo_.refresh(s_, {&s_.p}));
+  PetscCall(PetscLogStagePop());
+
   PetscCall(PetscLogStagePush(st->operators));
   correct(s_, nb_, c_, p_, work_a_, work_b_);
   PetscCall(PetscLogStagePop());
+
+  // The next prediction's viscous term and the momentum-exchange force read the ghosts'
+  // corrected state; without either, the ghosts are rebuilt before anything reads them.
+  if (p_.nu > 0 || exchangeForceWanted()) {
+    PetscCall(PetscLogStagePush(st->halo));
+    PetscCall(halo_.refresh(s_, {&s_.x, &s_.y, &s_.u, &s_.v}));
+    PetscCall(PetscLogStagePop());
+  }
 
   PetscCall(PetscLogStagePush(st->output));
   PetscCall(recordLoads(its));
@@ -140,7 +173,15 @@ PetscErrorCode Simulation::step() {
 // (Lee et al. 2011): divergence of u* and deviation of n* from n0.
 PetscErrorCode Simulation::pressureSource() {
   PetscFunctionBeginUser;
-  collide(s_, nb_, p_);
+  long hits = static_cast<long>(collide(s_, nb_, p_));
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &hits, 1, MPI_LONG, MPI_SUM, comm_));
+  if (hits) {  // collisions moved owned particles: the ghosts must follow
+    Stages *st;
+    PetscCall(stages(&st));
+    PetscCall(PetscLogStagePush(st->halo));
+    PetscCall(halo_.refresh(s_, {&s_.x, &s_.y, &s_.u, &s_.v}));
+    PetscCall(PetscLogStagePop());
+  }
   numberDensity(s_, nb_, c_.re_n);
   detectSurface(s_, nb_, c_, {p_.surface_beta_low, p_.surface_beta, p_.surface_alpha});
   velocityDivergence(s_, nb_, c_, work_a_);
@@ -186,7 +227,7 @@ PetscErrorCode Simulation::recordLoads(PetscInt iterations) {
              (int)step_, t_, loads.fluid_ymin);
   double fy_exchange = std::numeric_limits<double>::quiet_NaN();
   // Momentum exchange is pairwise only for the sum form (Newton's third law holds per pair).
-  if (p_.scene == SceneType::Wedge && p_.pressure_gradient == GradientForm::Sum)
+  if (exchangeForceWanted())
     PetscCall(exchangeForce(comm_, s_, nb_, c_, fy_exchange));
   const double C = p_.scene == SceneType::Wedge ? loads.fy / (p_.rho * std::pow(p_.velocity, 3) * t_) : 0.0;
   t_hist_.push_back(t_);
@@ -244,20 +285,65 @@ PetscErrorCode Simulation::finish() {
     for (std::size_t k = pb_hist_.size() * 3 / 4; k < pb_hist_.size(); ++k, ++n) sum += pb_hist_[k];
     summary_.bottom_pressure = n ? sum / n : 0;
   }
+  PetscCall(decompositionSummary());
   PetscCall(writeSummary());
   if (p_.particles_csv) PetscCall(writeParticlesCsv());
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-PetscErrorCode Simulation::writeParticlesCsv() {
+// The id check of the whole run, and the decomposition's costs per rank (mean and max).
+PetscErrorCode Simulation::decompositionSummary() {
+  PetscMPIInt size;
   PetscFunctionBeginUser;
-  // Debugging aid for one rank; the parallel snapshots are HDF5.
+  PetscCallMPI(MPI_Comm_size(comm_, &size));
+  PetscCall(checkParticleIds(comm_, s_, summary_.particles, summary_.ids));
+  summary_.particles_end = static_cast<long>(s_.owned);
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &summary_.particles_end, 1, MPI_LONG, MPI_SUM, comm_));
+  const HaloStats &h = halo_.stats();
+  const double steps = std::max<double>(1, step_);
+  double v[3] = {double(h.ghosts), h.bytes_received / steps, double(h.immigrants) / steps}, mx[3];
+  PetscCallMPI(MPI_Allreduce(v, mx, 3, MPI_DOUBLE, MPI_MAX, comm_));
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, v, 3, MPI_DOUBLE, MPI_SUM, comm_));
+  summary_.ghosts_mean = v[0] / size;
+  summary_.ghosts_max = mx[0];
+  summary_.halo_bytes_per_step_mean = v[1] / size;
+  summary_.halo_bytes_per_step_max = mx[1];
+  summary_.immigrants_per_step = v[2];
+  summary_.imbalance = halo_.imbalance();
+  summary_.repartitions = h.repartitions;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+// Every particle's final state, in id order whatever the rank count (a debugging aid; the
+// snapshots are HDF5). Gathered on rank 0.
+PetscErrorCode Simulation::writeParticlesCsv() {
+  PetscMPIInt size, rank;
+  constexpr int kw = 10;
+  PetscFunctionBeginUser;
+  PetscCallMPI(MPI_Comm_size(comm_, &size));
+  PetscCallMPI(MPI_Comm_rank(comm_, &rank));
+  std::vector<double> mine;
+  for (std::size_t i = 0; i < s_.owned; ++i)
+    mine.insert(mine.end(), {double(s_.id[i]), double(s_.kind[i]), double(s_.body[i]), s_.x[i], s_.y[i], s_.u[i],
+                             s_.v[i], s_.p[i], s_.n[i], double(s_.surface[i])});
+  int count = static_cast<int>(mine.size());
+  std::vector<int> counts(size), displs(size, 0);
+  PetscCallMPI(MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm_));
+  for (int r = 1; r < size; ++r) displs[r] = displs[r - 1] + counts[r - 1];
+  std::vector<double> all(rank == 0 ? displs[size - 1] + counts[size - 1] : 0);
+  PetscCallMPI(MPI_Gatherv(mine.data(), count, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE, 0, comm_));
   std::string text = "id,kind,body,x,y,u,v,p,n,surface\n";
-  char buf[256];
-  for (std::size_t i = 0; i < s_.owned; ++i) {
-    std::snprintf(buf, sizeof(buf), "%lld,%d,%d,%.9g,%.9g,%.6g,%.6g,%.6g,%.6g,%d\n", (long long)s_.id[i], s_.kind[i],
-                  s_.body[i], s_.x[i], s_.y[i], s_.u[i], s_.v[i], s_.p[i], s_.n[i], (int)s_.surface[i]);
-    text += buf;
+  if (rank == 0) {
+    std::vector<std::size_t> order(all.size() / kw);
+    for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return all[a * kw] < all[b * kw]; });
+    char buf[256];
+    for (std::size_t k : order) {
+      const double *r = &all[k * kw];
+      std::snprintf(buf, sizeof(buf), "%lld,%d,%d,%.9g,%.9g,%.6g,%.6g,%.6g,%.6g,%d\n", (long long)r[0], (int)r[1],
+                    (int)r[2], r[3], r[4], r[5], r[6], r[7], r[8], (int)r[9]);
+      text += buf;
+    }
   }
   PetscCall(writeFileAtomic(comm_, p_.output_dir + "/particles.csv", text));
   PetscFunctionReturn(PETSC_SUCCESS);
@@ -278,6 +364,17 @@ PetscErrorCode Simulation::writeSummary() {
   j.add("dt", p_.dt);
   j.add("gravity", p_.gravity);
   j.add("wall_seconds", summary_.wall_seconds);
+  j.add("particles_end", summary_.particles_end);
+  j.add("particle_ids", std::string(summary_.ids.ok() ? "identical to the start" : "CHANGED"));
+  j.add("particle_ids_missing", summary_.ids.missing);
+  j.add("particle_ids_duplicated", summary_.ids.duplicated);
+  j.add("ghosts_per_rank_mean", summary_.ghosts_mean);
+  j.add("ghosts_per_rank_max", summary_.ghosts_max);
+  j.add("halo_bytes_per_rank_step_mean", summary_.halo_bytes_per_step_mean);
+  j.add("halo_bytes_per_rank_step_max", summary_.halo_bytes_per_step_max);
+  j.add("migrated_per_step", summary_.immigrants_per_step);
+  j.add("load_imbalance", summary_.imbalance);
+  j.add("repartitions", summary_.repartitions);
   j.add("ppe_iterations_mean", summary_.ppe_iterations_mean);
   if (p_.scene == SceneType::Wedge) {
     const double b = p_.deadrise, ts = p_.tSeparation();
@@ -326,6 +423,9 @@ PetscErrorCode Simulation::writeSummary() {
                           100 * (f.coefficient / reference::mlm(b) - 1), reference::exactSimilarity(b),
                           reference::paperMps(b), reference::wagner(b), reference::vonKarman(b)));
   }
+  PetscCall(PetscPrintf(comm_, "  particle ids at the end: %s (%ld particles; %ld missing, %ld duplicated)\n",
+                        summary_.ids.ok() ? "identical to the start" : "CHANGED", summary_.particles_end,
+                        summary_.ids.missing, summary_.ids.duplicated));
   PetscCall(PetscPrintf(comm_, "  bottom pressure %.2f Pa (rho g d = %.2f Pa), outputs in %s\n",
                         summary_.bottom_pressure, p_expected, p_.output_dir.c_str()));
   PetscFunctionReturn(PETSC_SUCCESS);

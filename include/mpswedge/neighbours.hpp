@@ -1,6 +1,8 @@
 // Neighbour search by cell lists: for every owned particle, every other particle (owned or
 // ghost) within a radius, as compressed rows. One list at the largest radius serves every
 // operator; the smaller-radius operators skip pairs beyond their radius (W = 0 there).
+// Each row lists its neighbours in an order set by positions and ids alone, never by store
+// index, so sums over neighbours come out bit for bit the same on any number of ranks.
 #pragma once
 
 #include "mpswedge/particles.hpp"

@@ -49,6 +49,9 @@ struct Params {
   // Force fit window, in units of Wagner's t_sep.
   double window_start = 0.2, window_end = 0.9;
 
+  // Domain decomposition: repartition when max/mean owned particles exceeds this.
+  double repartition_imbalance = 1.2;
+
   // Output.
   std::string output_dir;
   PetscInt progress_interval = 0;  // steps between progress lines; 0: about 20 lines per run

@@ -28,6 +28,29 @@ struct ParticleStore {
 
   std::size_t size() const { return id.size(); }
 
+  // Calls f on every per-particle array, so that copying, migrating and resizing never miss
+  // a field added later.
+  template <class F> void forEachField(F &&f) {
+    f(id);
+    f(kind);
+    f(body);
+    f(x);
+    f(y);
+    f(u);
+    f(v);
+    f(p);
+    f(n);
+    f(nx);
+    f(ny);
+    f(ds);
+    f(surface);
+  }
+  void resize(std::size_t m) {
+    forEachField([m](auto &a) { a.resize(m); });
+  }
+  // Drops the ghost entries.
+  void dropGhosts() { resize(owned); }
+
   void add(std::int64_t pid, Kind k, Body b, double px, double py, double pnx = 0, double pny = 0,
            double pds = 0) {
     id.push_back(pid);

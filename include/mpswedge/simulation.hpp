@@ -4,6 +4,7 @@
 #pragma once
 
 #include "mpswedge/force.hpp"
+#include "mpswedge/halo.hpp"
 #include "mpswedge/kernel.hpp"
 #include "mpswedge/neighbours.hpp"
 #include "mpswedge/output.hpp"
@@ -23,6 +24,12 @@ struct RunSummary {
   ForceFit fit_exchange;  // the same fit of the momentum-exchange force
   double bottom_pressure = 0;  // time mean over the last quarter of the run
   double front = 0;            // surge front at the end
+  IdCheck ids;                 // the ids at the end against those at the start
+  long particles_end = 0;
+  // Decomposition, per rank: mean and max over ranks.
+  double ghosts_mean = 0, ghosts_max = 0, halo_bytes_per_step_mean = 0, halo_bytes_per_step_max = 0;
+  double imbalance = 1, immigrants_per_step = 0;
+  long repartitions = 0;
 };
 
 class Simulation {
@@ -40,24 +47,32 @@ class Simulation {
   const Params &params() const { return p_; }
   const LatticeConstants &lattice() const { return c_; }
   const ParticleStore &particles() const { return s_; }
+  const NeighbourList &neighbours() const { return nb_; }
+  const Halo &halo() const { return halo_; }
   const RunSummary &summary() const { return summary_; }
   const std::vector<double> &times() const { return t_hist_; }
   const std::vector<double> &forces() const { return f_hist_; }
   const std::vector<double> &bottomPressures() const { return pb_hist_; }
 
  private:
+  bool exchangeForceWanted() const {
+    return p_.scene == SceneType::Wedge && p_.pressure_gradient == GradientForm::Sum;
+  }
+  PetscErrorCode exchange();  // migration and fresh ghosts at the predicted positions
   PetscErrorCode searchNeighbours();
   PetscErrorCode pressureSource();
   PetscErrorCode solvePressure(PetscInt &iterations);
   PetscErrorCode recordLoads(PetscInt iterations);
   PetscErrorCode progress(double elapsed);
+  PetscErrorCode decompositionSummary();
   PetscErrorCode writeSummary();
   PetscErrorCode writeParticlesCsv();
 
   MPI_Comm comm_;
   Params p_;
   LatticeConstants c_;
-  ParticleStore s_;
+  ParticleStore s_;  // this rank's particles, owned then ghosts
+  Halo halo_;
   NeighbourList nb_;  // radius re_lap, at the predicted positions of the latest step
   PressureSolver ppe_;
   ForceLog force_log_;
