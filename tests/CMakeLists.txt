@@ -2,7 +2,7 @@ find_path(CATCH2_INCLUDE_DIR catch2/catch.hpp REQUIRED)
 
 add_executable(mpswedge_tests
   main.cpp test_kernel.cpp test_operators.cpp test_surface.cpp test_reference.cpp
-  test_scene.cpp test_ppe.cpp test_runs.cpp)
+  test_scene.cpp test_ppe.cpp test_runs.cpp test_decomposition.cpp)
 target_include_directories(mpswedge_tests PRIVATE ${CATCH2_INCLUDE_DIR})
 target_link_libraries(mpswedge_tests PRIVATE mpswedge_lib)
 
@@ -23,6 +23,18 @@ mpswedge_catch_test(ppe "[ppe]" 1)
 mpswedge_catch_test(hydrostatic "[hydrostatic]" 1)
 mpswedge_catch_test(wedge45 "[wedge45]" 1)
 set_tests_properties(wedge45 hydrostatic PROPERTIES TIMEOUT 1200)
+# The decomposition against one rank, at 1, 2 and 3 ranks (3 oversubscribes 2 cores).
+foreach(n 1 2 3)
+  mpswedge_catch_test(decomposition_${n}ranks "[decomposition]" ${n})
+endforeach()
+
+# One answer at any rank count: wedge45 at dp 0.02 for 100 steps on 1, 2 and 3 ranks, with a
+# tight solver tolerance, gives the same force history within 1e-6 relative.
+add_test(NAME force_history_1_2_3_ranks
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/compare_ranks.sh 1e-6 ${CMAKE_CURRENT_BINARY_DIR}/compare_ranks
+                 ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:mpswedge>
+                 -case wedge45 -dp 0.02 -dt 0.0008 -t_end 0.08 -ppe_ksp_rtol 1e-12)
+set_tests_properties(force_history_1_2_3_ranks PROPERTIES ENVIRONMENT "${MPIEXEC_ENV}" PROCESSORS 2 TIMEOUT 600)
 
 # Bad input: the program must exit non-zero with a message naming the option and the range.
 function(mpswedge_bad_input name pattern)

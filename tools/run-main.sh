@@ -5,5 +5,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/setup.sh
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-ranks=${MPSWEDGE_RANKS:-1}
-exec mpirun -n "$ranks" build/mpswedge -case wedge45 "$@"
+ranks=${MPSWEDGE_RANKS:-2}
+extra=()
+[ "$ranks" -gt "$(nproc)" ] && extra=(--oversubscribe)  # more ranks than cores: allowed, slow
+exec mpirun "${extra[@]}" -n "$ranks" build/mpswedge -case wedge45 "$@"
