@@ -44,6 +44,15 @@ void CellPartition::markBoundary() {
   }
 }
 
+bool CellPartition::setOwners(const std::vector<int> &owner, int ranks) {
+  if ((long)owner.size() != cells()) return false;
+  for (int o : owner)
+    if (o < 0 || o >= ranks) return false;
+  owner_ = owner;
+  markBoundary();
+  return true;
+}
+
 PetscErrorCode CellPartition::partition(MPI_Comm comm, const std::vector<long> &count) {
   PetscMPIInt size, rank;
   PetscFunctionBeginUser;

@@ -72,8 +72,9 @@ PetscErrorCode transferSF(MPI_Comm comm, PetscInt nowned, const std::vector<Send
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-// Appends the copies an SF delivers to the store: every field, leaves after the `owned` entries.
-PetscErrorCode receiveAll(PetscSF sf, ParticleStore &s, PetscInt nrecv, double &bytes) {
+// Appends the copies an SF delivers to the store after its current entries: every field, or
+// those ghosts need.
+PetscErrorCode receiveAll(PetscSF sf, ParticleStore &s, PetscInt nrecv, double &bytes, bool ghost_fields_only) {
   PetscFunctionBeginUser;
   const std::size_t base = s.size();
   s.resize(base + static_cast<std::size_t>(nrecv));
@@ -81,12 +82,12 @@ PetscErrorCode receiveAll(PetscSF sf, ParticleStore &s, PetscInt nrecv, double &
   s.forEachField([&](auto &a) {
     using T = typename std::decay_t<decltype(a)>::value_type;
     if (!ierr) ierr = PetscSFBcastBegin(sf, mpiType<T>(), a.data(), a.data() + base, MPI_REPLACE);
-  });
+  }, ghost_fields_only);
   s.forEachField([&](auto &a) {
     using T = typename std::decay_t<decltype(a)>::value_type;
     if (!ierr) ierr = PetscSFBcastEnd(sf, mpiType<T>(), a.data(), a.data() + base, MPI_REPLACE);
     bytes += double(nrecv) * sizeof(T);
-  });
+  }, ghost_fields_only);
   PetscCall(ierr);
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -95,7 +96,7 @@ PetscErrorCode receiveAll(PetscSF sf, ParticleStore &s, PetscInt nrecv, double &
 
 Halo::~Halo() { (void)PetscSFDestroy(&ghost_sf_); }
 
-PetscErrorCode Halo::distribute(MPI_Comm comm, ParticleStore &s, double radius, double top, double imbalance_max) {
+PetscErrorCode Halo::layGrid(MPI_Comm comm, const ParticleStore &s, double radius, double top, double imbalance_max) {
   PetscFunctionBeginUser;
   comm_ = comm;
   radius_ = radius;
@@ -113,6 +114,11 @@ PetscErrorCode Halo::distribute(MPI_Comm comm, ParticleStore &s, double radius, 
   // Above the tank, room for spray up to half the tank height; beyond that it has left.
   const double ytop = std::max(hi[1], top) + 0.5 * top;
   cells_.setGrid(lo[0] - radius, lo[1] - radius, hi[0] + radius, ytop + radius, radius);
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode Halo::distribute(ParticleStore &s) {
+  PetscFunctionBeginUser;
   s.owned = s.size();
   PetscCall(repartition(s, rank_ == 0));
   stats_.repartitions = 0;
@@ -131,6 +137,12 @@ PetscErrorCode Halo::distribute(MPI_Comm comm, ParticleStore &s, double radius, 
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+bool Halo::restoreOwners(const std::vector<int> &owner, long migrations_since_partition) {
+  if (!cells_.setOwners(owner, size_)) return false;
+  migrations_since_partition_ = migrations_since_partition;
+  return true;
+}
+
 PetscErrorCode Halo::repartition(const ParticleStore &s, bool count_mine) {
   PetscFunctionBeginUser;
   std::vector<long> count(static_cast<std::size_t>(cells_.cells()), 0);
@@ -144,7 +156,7 @@ PetscErrorCode Halo::repartition(const ParticleStore &s, bool count_mine) {
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-PetscErrorCode Halo::migrate(ParticleStore &s, Escape &e) {
+PetscErrorCode Halo::migrate(ParticleStore &s, Escape &e, bool allow_repartition) {
   PetscFunctionBeginUser;
   s.dropGhosts();
   e = Escape{};
@@ -171,8 +183,10 @@ PetscErrorCode Halo::migrate(ParticleStore &s, Escape &e) {
     PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &counts[1], 1, MPI_LONG, MPI_SUM, comm_));
     imbalance_ = counts[1] > 0 ? double(counts[0]) * size_ / double(counts[1]) : 1;
     // A few steps between repartitions, in case METIS cannot get under the bound.
-    if (size_ > 1 && imbalance_ > imbalance_max_ && migrations_since_partition_ >= 10) PetscCall(repartition(s, true));
-    ++migrations_since_partition_;
+    if (allow_repartition) {
+      if (size_ > 1 && imbalance_ > imbalance_max_ && migrations_since_partition_ >= 10) PetscCall(repartition(s, true));
+      ++migrations_since_partition_;
+    }
   }
   std::vector<Send> sends;
   std::vector<char> leaving(s.owned, 0);
@@ -186,7 +200,7 @@ PetscErrorCode Halo::migrate(ParticleStore &s, Escape &e) {
   PetscSF sf;
   PetscInt nrecv;
   PetscCall(transferSF(comm_, (PetscInt)s.owned, sends, &sf, &nrecv));
-  PetscCall(receiveAll(sf, s, nrecv, stats_.bytes_received));
+  PetscCall(receiveAll(sf, s, nrecv, stats_.bytes_received, false));
   PetscCall(PetscSFDestroy(&sf));
   stats_.immigrants += nrecv;
   // Close the gaps the emigrants left; the immigrants follow the staying particles.
@@ -198,6 +212,24 @@ PetscErrorCode Halo::migrate(ParticleStore &s, Escape &e) {
   }
   s.resize(w);
   s.owned = w;
+  // Owned particles in id order: the PPE rows, and with them the solver's round-off, then
+  // depend only on which particles a rank owns, not on the history that brought them.
+  bool sorted = true;
+  for (std::size_t i = 1; i < w && sorted; ++i) sorted = s.id[i - 1] < s.id[i];
+  if (!sorted) {
+    // The staying particles are in order already: sort the immigrants and merge.
+    const std::size_t stay = w - static_cast<std::size_t>(nrecv);
+    auto by_id = [&](std::size_t a, std::size_t b) { return s.id[a] < s.id[b]; };
+    std::vector<std::size_t> order(w);
+    std::iota(order.begin(), order.end(), 0);
+    const bool stay_sorted = std::is_sorted(order.begin(), order.begin() + stay, by_id);
+    std::sort(order.begin() + (stay_sorted ? stay : 0), order.end(), by_id);
+    if (stay_sorted) std::inplace_merge(order.begin(), order.begin() + stay, order.end(), by_id);
+    s.forEachField([&](auto &a) {
+      auto copy = a;
+      for (std::size_t k = 0; k < w; ++k) a[k] = copy[order[k]];
+    });
+  }
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -227,7 +259,7 @@ PetscErrorCode Halo::buildGhosts(ParticleStore &s) {
   PetscCall(PetscSFDestroy(&ghost_sf_));
   PetscInt nrecv;
   PetscCall(transferSF(comm_, (PetscInt)s.owned, sends, &ghost_sf_, &nrecv));
-  PetscCall(receiveAll(ghost_sf_, s, nrecv, stats_.bytes_received));
+  PetscCall(receiveAll(ghost_sf_, s, nrecv, stats_.bytes_received, true));
   stats_.ghosts = nrecv;
   PetscFunctionReturn(PETSC_SUCCESS);
 }

@@ -120,6 +120,7 @@ PetscErrorCode processOptions(MPI_Comm comm, Params &p) {
   PetscEnum wall_pressure = static_cast<PetscEnum>(p.wall_pressure), gradient = static_cast<PetscEnum>(p.pressure_gradient);
   PetscEnum scene = static_cast<PetscEnum>(p.scene), placement = static_cast<PetscEnum>(p.placement);
   char outdir[PETSC_MAX_PATH_LEN] = "";
+  char restart[PETSC_MAX_PATH_LEN] = "";
   char case_name[PETSC_MAX_PATH_LEN] = "";
 
   PetscOptionsBegin(comm, NULL, "mpswedge: MPS water entry of 2D wedges", "mpswedge");
@@ -160,6 +161,9 @@ PetscErrorCode processOptions(MPI_Comm comm, Params &p) {
   PetscCall(PetscOptionsString("-output_dir", "output directory (default out/<case>)", "", outdir, outdir, sizeof(outdir), NULL));
   PetscCall(PetscOptionsReal("-repartition_imbalance", "repartition the cells with METIS when max/mean owned particles exceeds this, >= 1", "", p.repartition_imbalance, &p.repartition_imbalance, NULL));
   PetscCall(PetscOptionsInt("-progress_interval", "steps between progress lines, >= 0; 0: about 20 per run", "", p.progress_interval, &p.progress_interval, NULL));
+  PetscCall(PetscOptionsReal("-output_interval", "HDF5 snapshot every this many seconds of physical time, >= 0; 0: none", "", p.output_interval, &p.output_interval, NULL));
+  PetscCall(PetscOptionsInt("-output_interval_steps", "HDF5 snapshot every this many steps, >= 0; 0: none", "", p.output_interval_steps, &p.output_interval_steps, NULL));
+  PetscCall(PetscOptionsString("-restart", "resume from this HDF5 snapshot (any rank count)", "", restart, restart, sizeof(restart), NULL));
   PetscCall(PetscOptionsBool("-particles_csv", "write the final state of every particle to particles.csv", "", p.particles_csv, &p.particles_csv, NULL));
   PetscOptionsEnd();
   if (help) PetscFunctionReturn(PETSC_SUCCESS);
@@ -210,6 +214,11 @@ PetscErrorCode processOptions(MPI_Comm comm, Params &p) {
              p.window_start, p.window_end);
   PetscCheck(p.repartition_imbalance >= 1, comm, PETSC_ERR_USER_INPUT,
              "-repartition_imbalance %g: must be >= 1 (max over mean of owned particles)", p.repartition_imbalance);
+  PetscCheck(p.output_interval >= 0, comm, PETSC_ERR_USER_INPUT, "-output_interval %g: must be >= 0 (s; 0: no snapshots)",
+             p.output_interval);
+  PetscCheck(p.output_interval_steps >= 0, comm, PETSC_ERR_USER_INPUT,
+             "-output_interval_steps %d: must be >= 0 (0: no snapshots)", (int)p.output_interval_steps);
+  p.restart = restart;
   PetscCheck(p.progress_interval >= 0, comm, PETSC_ERR_USER_INPUT, "-progress_interval %d: must be >= 0",
              (int)p.progress_interval);
 

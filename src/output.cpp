@@ -61,7 +61,7 @@ PetscErrorCode ForceLog::row(const std::vector<double> &values, int integer_colu
     if (static_cast<int>(k) >= integer_columns_from)
       std::snprintf(buf, sizeof(buf), "%s%.0f", k ? "," : "", values[k]);
     else
-      std::snprintf(buf, sizeof(buf), "%s%.10g", k ? "," : "", values[k]);
+      std::snprintf(buf, sizeof(buf), "%s%.17g", k ? "," : "", values[k]);
     line += buf;
   }
   line += "\n";

@@ -64,17 +64,24 @@ PetscErrorCode Simulation::setup() {
   PetscCallMPI(MPI_Comm_size(comm_, &size));
 
   c_ = latticeConstants(p_.dp, p_.re_density, p_.re_laplacian);
-  // Every rank builds the whole scene (ids 0..N-1) and keeps the particles of its cells.
+  // Every rank builds the whole scene (ids 0..N-1) and lays the cell grid over it; then it
+  // keeps the particles of its cells, or takes its block of a snapshot's.
   buildScene(p_, s_);
   summary_.particles = static_cast<long>(s_.size());
-  PetscCall(halo_.distribute(comm_, s_, c_.re_lap, p_.tank_height, p_.repartition_imbalance));
-  PetscCall(halo_.buildGhosts(s_));
+  PetscCall(halo_.layGrid(comm_, s_, c_.re_lap, p_.tank_height, p_.repartition_imbalance));
   nsteps_ = static_cast<PetscInt>(std::llround(p_.t_end / p_.dt));
-
   PetscCall(makeOutputDir(comm_, p_.output_dir));
   PetscCall(force_log_.open(comm_, p_.output_dir + "/force.csv", "step,t,Fy,C,Fy_exchange,p_bottom,front,ppe_iterations"));
-  PetscCall(searchNeighbours());
-  numberDensity(s_, nb_, c_.re_n);
+  if (p_.restart.empty()) {
+    PetscCall(halo_.distribute(s_));
+    PetscCall(halo_.buildGhosts(s_));
+    PetscCall(searchNeighbours());
+    numberDensity(s_, nb_, c_.re_n);
+    for (std::size_t i = 0; i < s_.owned; ++i) s_.lx[i] = s_.x[i], s_.ly[i] = s_.y[i];
+    if (p_.output_interval > 0 || p_.output_interval_steps > 0) PetscCall(writeSnapshotNow());
+  } else {
+    PetscCall(restartFrom());
+  }
   PetscCall(PetscPrintf(comm_,
                         "mpswedge: case %s (%s), %ld particles on %d ranks, dp %g m, dt %g s, %d steps to t = %g s\n"
                         "  n0 %.6f, lambda/dp^2 %.6f, |F|0 %.6f\n",
@@ -131,6 +138,7 @@ PetscErrorCode Simulation::step() {
 
   PetscCall(PetscLogStagePush(st->neighbours));
   PetscCall(searchNeighbours());
+  for (std::size_t i = 0; i < s_.owned; ++i) s_.lx[i] = s_.x[i], s_.ly[i] = s_.y[i];  // for checkpoints
   PetscCall(PetscLogStagePop());
 
   PetscCall(PetscLogStagePush(st->operators));
@@ -204,7 +212,8 @@ PetscErrorCode Simulation::solvePressure(PetscInt &iterations) {
   }
   iterations = stats.iterations;
   ppe_its_total_ += stats.iterations;
-  if (step_ == 1) PetscCall(checkUnusedOptions(comm_, PETSC_TRUE));
+  if (!solved_once_) PetscCall(checkUnusedOptions(comm_, PETSC_TRUE));
+  solved_once_ = true;
   int finite = 1;
   for (std::size_t i = 0; i < s_.owned; ++i) {
     if (!std::isfinite(s_.p[i])) finite = 0;
@@ -229,20 +238,28 @@ PetscErrorCode Simulation::recordLoads(PetscInt iterations) {
   // Momentum exchange is pairwise only for the sum form (Newton's third law holds per pair).
   if (exchangeForceWanted())
     PetscCall(exchangeForce(comm_, s_, nb_, c_, fy_exchange));
-  const double C = p_.scene == SceneType::Wedge ? loads.fy / (p_.rho * std::pow(p_.velocity, 3) * t_) : 0.0;
   t_hist_.push_back(t_);
   f_hist_.push_back(loads.fy);
   fx_hist_.push_back(fy_exchange);
   pb_hist_.push_back(loads.p_bottom);
+  front_hist_.push_back(loads.front);
+  its_hist_.push_back(double(iterations));
   summary_.front = loads.front;
-  PetscCall(force_log_.row(
-      {(double)step_, t_, loads.fy, C, fy_exchange, loads.p_bottom, loads.front, (double)iterations}, 7));
+  PetscCall(logRow(t_hist_.size() - 1));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode Simulation::logRow(std::size_t k) {
+  PetscFunctionBeginUser;
+  const double t = t_hist_[k];
+  const double C = p_.scene == SceneType::Wedge ? f_hist_[k] / (p_.rho * std::pow(p_.velocity, 3) * t) : 0.0;
+  PetscCall(force_log_.row({double(k + 1), t, f_hist_[k], C, fx_hist_[k], pb_hist_[k], front_hist_[k], its_hist_[k]}, 7));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
 PetscErrorCode Simulation::progress(double elapsed) {
   PetscFunctionBeginUser;
-  const double eta = elapsed / step_ * (nsteps_ - step_);
+  const double eta = elapsed / std::max<PetscInt>(1, step_ - first_step_) * (nsteps_ - step_);
   const double C = p_.scene == SceneType::Wedge ? f_hist_.back() / (p_.rho * std::pow(p_.velocity, 3) * t_) : 0;
   PetscCall(PetscPrintf(comm_, "  step %6d/%d  t %.4f s  Fy %10.4g N/m  C %8.4g  p_bottom %9.4g Pa  elapsed %6.1f s  ETA %6.1f s\n",
                         (int)step_, (int)nsteps_, t_, f_hist_.back(), C, pb_hist_.back(), elapsed, eta));
@@ -256,6 +273,13 @@ PetscErrorCode Simulation::run() {
   const PetscInt every = p_.progress_interval > 0 ? p_.progress_interval : std::max<PetscInt>(1, nsteps_ / 20);
   while (step_ < nsteps_) {
     PetscCall(step());
+    if (snapshotDue()) {
+      Stages *st;
+      PetscCall(stages(&st));
+      PetscCall(PetscLogStagePush(st->output));
+      PetscCall(writeSnapshotNow());
+      PetscCall(PetscLogStagePop());
+    }
     if (step_ % every == 0 || step_ == nsteps_) {
       PetscLogDouble now;
       PetscCall(PetscTime(&now));
@@ -270,10 +294,13 @@ PetscErrorCode Simulation::finish() {
   PetscLogDouble now;
   PetscFunctionBeginUser;
   PetscCall(force_log_.close());
+  // The last state is always kept when snapshots are on: a run can be extended from it.
+  if ((p_.output_interval > 0 || p_.output_interval_steps > 0) && last_snapshot_step_ != step_)
+    PetscCall(writeSnapshotNow());
   PetscCall(PetscTime(&now));
   summary_.wall_seconds = now - wall_start_;
   summary_.steps = step_;
-  summary_.ppe_iterations_mean = step_ ? double(ppe_its_total_) / step_ : 0;
+  summary_.ppe_iterations_mean = step_ ? double(ppe_its_total_) / step_ : 0;  // over the whole history
   if (p_.scene == SceneType::Wedge) {
     const double ts = p_.tSeparation();
     summary_.fit = fitForce(t_hist_, f_hist_, p_.rho, p_.velocity, p_.window_start * ts, p_.window_end * ts);

@@ -53,7 +53,8 @@ void makeScenes(Scenes &sc, const std::string &opts, double imbalance_max = 1.2)
   sc.c = latticeConstants(sc.p.dp, sc.p.re_density, sc.p.re_laplacian);
   buildScene(sc.p, sc.one);
   sc.mine = sc.one;
-  REQUIRE(sc.halo.distribute(PETSC_COMM_WORLD, sc.mine, sc.c.re_lap, sc.p.tank_height, imbalance_max) == 0);
+  REQUIRE(sc.halo.layGrid(PETSC_COMM_WORLD, sc.mine, sc.c.re_lap, sc.p.tank_height, imbalance_max) == 0);
+  REQUIRE(sc.halo.distribute(sc.mine) == 0);
 }
 
 // Ids of the neighbours of store entry i, in list order.

@@ -31,6 +31,9 @@ class CellPartition {
   // this rank owns there (summed over ranks for the weights). METIS runs on rank 0 and the
   // owner map is broadcast. Collective.
   PetscErrorCode partition(MPI_Comm comm, const std::vector<long> &count);
+  // The owner of every cell, as partition() left it (for checkpoints), and back.
+  const std::vector<int> &owners() const { return owner_; }
+  bool setOwners(const std::vector<int> &owner, int ranks);
 
  private:
   void markBoundary();

@@ -44,15 +44,23 @@ class Halo {
   Halo &operator=(const Halo &) = delete;
   ~Halo();
 
-  // `s` holds the whole scene on every rank. Lays the cell grid over it (cells of at least
-  // `radius`, up to `top` above the tank's inner bottom plus a margin for spray), partitions
-  // it and keeps on each rank only the particles of its cells. Collective.
-  PetscErrorCode distribute(MPI_Comm comm, ParticleStore &s, double radius, double top, double imbalance_max);
+  // `s` holds the whole scene on every rank. Lays the cell grid over it: cells of at least
+  // `radius`, up to `top` above the tank's inner bottom plus a margin for spray. Collective.
+  PetscErrorCode layGrid(MPI_Comm comm, const ParticleStore &s, double radius, double top, double imbalance_max);
+  // With the whole scene in `s` on every rank: partitions the cells and keeps on each rank
+  // only the particles of its cells. Collective.
+  PetscErrorCode distribute(ParticleStore &s);
+  // Partitions by the owned particles of every rank, wherever they are held (a restart).
+  PetscErrorCode partitionBy(const ParticleStore &s) { return repartition(s, true); }
+  // The cell owners of a checkpoint written on as many ranks; false if they do not fit.
+  bool restoreOwners(const std::vector<int> &owner, long migrations_since_partition);
+  long migrationsSincePartition() const { return migrations_since_partition_; }
 
-  // Drops the ghosts, repartitions when max/mean owned particles exceeds imbalance_max, and
-  // moves every particle to the owner of its cell with all its fields. On an escape nothing
-  // moves and `e` describes one escaped particle (the same on every rank). Collective.
-  PetscErrorCode migrate(ParticleStore &s, Escape &e);
+  // Drops the ghosts, repartitions when max/mean owned particles exceeds imbalance_max (if
+  // allowed), and moves every particle to the owner of its cell with all its fields; the
+  // owned particles end in id order. On an escape nothing moves and `e` describes one
+  // escaped particle (the same on every rank). Collective.
+  PetscErrorCode migrate(ParticleStore &s, Escape &e, bool allow_repartition = true);
 
   // Appends ghost copies (every field) of the particles within `radius` of this rank's cells.
   PetscErrorCode buildGhosts(ParticleStore &s);

@@ -56,6 +56,11 @@ struct Params {
   std::string output_dir;
   PetscInt progress_interval = 0;  // steps between progress lines; 0: about 20 lines per run
   PetscBool particles_csv = PETSC_FALSE;  // write every particle's final state to particles.csv
+  // HDF5 snapshots (which are also checkpoints): every output_interval seconds of physical
+  // time and/or every output_interval_steps steps; both 0: none.
+  double output_interval = 0;
+  PetscInt output_interval_steps = 0;
+  std::string restart;  // snapshot to resume from; empty: start at t = 0
 
   // Derived by processOptions.
   double tanb() const;

@@ -24,13 +24,14 @@ struct ParticleStore {
   std::vector<double> nx, ny;    // walls: unit normal pointing out of the solid into the water
   std::vector<double> ds;        // walls: length of solid surface the particle stands for
   std::vector<char> surface;     // free-surface flag (P = 0 imposed)
+  std::vector<double> lx, ly;    // where the latest neighbour list was built (owned only)
   std::size_t owned = 0;         // entries [0, owned) are owned, [owned, size()) ghosts
 
   std::size_t size() const { return id.size(); }
 
   // Calls f on every per-particle array, so that copying, migrating and resizing never miss
-  // a field added later.
-  template <class F> void forEachField(F &&f) {
+  // a field added later. Ghosts need all but the list positions (ghost_fields_only).
+  template <class F> void forEachField(F &&f, bool ghost_fields_only = false) {
     f(id);
     f(kind);
     f(body);
@@ -44,6 +45,9 @@ struct ParticleStore {
     f(ny);
     f(ds);
     f(surface);
+    if (ghost_fields_only) return;
+    f(lx);
+    f(ly);
   }
   void resize(std::size_t m) {
     forEachField([m](auto &a) { a.resize(m); });
@@ -66,6 +70,8 @@ struct ParticleStore {
     ny.push_back(pny);
     ds.push_back(pds);
     surface.push_back(0);
+    lx.push_back(px);
+    ly.push_back(py);
   }
 
   bool isFluid(std::size_t i) const { return kind[i] == static_cast<int>(Kind::Fluid); }

@@ -11,6 +11,7 @@
 #include "mpswedge/params.hpp"
 #include "mpswedge/particles.hpp"
 #include "mpswedge/ppe.hpp"
+#include "mpswedge/snapshot.hpp"
 
 #include <string>
 #include <vector>
@@ -58,6 +59,11 @@ class Simulation {
   bool exchangeForceWanted() const {
     return p_.scene == SceneType::Wedge && p_.pressure_gradient == GradientForm::Sum;
   }
+  PetscErrorCode restartFrom();    // -restart: the particles and state of a snapshot
+  bool snapshotDue() const;
+  PetscErrorCode writeSnapshotNow();
+  RunState runState() const;
+  PetscErrorCode logRow(std::size_t k);  // row k of the history into force.csv
   PetscErrorCode exchange();  // migration and fresh ghosts at the predicted positions
   PetscErrorCode searchNeighbours();
   PetscErrorCode pressureSource();
@@ -78,10 +84,13 @@ class Simulation {
   ForceLog force_log_;
   RunSummary summary_;
   bool help_only_ = false;
-  PetscInt step_ = 0, nsteps_ = 0;
+  PetscInt step_ = 0, nsteps_ = 0, first_step_ = 0;  // first_step_: where this process started
+  bool solved_once_ = false;
+  std::vector<SnapshotEntry> series_;
+  PetscInt last_snapshot_step_ = -1;
   double t_ = 0, wall_start_ = 0;
   long ppe_its_total_ = 0;
-  std::vector<double> t_hist_, f_hist_, fx_hist_, pb_hist_;
+  std::vector<double> t_hist_, f_hist_, fx_hist_, pb_hist_, front_hist_, its_hist_;
   std::vector<double> work_a_, work_b_, source_;
   std::vector<PetscInt> global_row_;
 };

@@ -1,0 +1,63 @@
+// Snapshots in parallel HDF5, one file per snapshot, which are also the checkpoints a run
+// restarts from. Rows are particle ids (row i holds particle i), whatever the rank count:
+// before writing, a PetscSF gathers each rank's owned particles into contiguous id blocks,
+// and each rank then writes its block collectively (MPI-IO). A file is written under a
+// temporary name and renamed when complete, so a run killed mid-write leaves every earlier
+// snapshot intact. Datasets: id, kind (0 fluid, 1 wall, 2 dummy), body (-1 none, 0 tank,
+// 1 wedge), position and velocity (N x 2), pressure, number_density, free_surface, normal
+// (N x 2), ds, list_position (N x 2: where the last neighbour list was built, for an exact
+// restart), and the groups /history (the force.csv columns so far) and /decomposition.
+#pragma once
+
+#include "mpswedge/params.hpp"
+#include "mpswedge/particles.hpp"
+
+#include <string>
+#include <vector>
+
+namespace mpswedge {
+
+// Everything besides the particles that a restart needs to continue exactly.
+struct RunState {
+  long step = 0;
+  double t = 0;
+  long ppe_iterations_total = 0;
+  // One entry per step so far, as in force.csv.
+  std::vector<double> t_hist, fy_hist, fx_hist, pb_hist, front_hist, its_hist;
+  // Cell owners when the snapshot was written (used when restarting on as many ranks).
+  std::vector<int> cell_owner;
+  long ranks = 0, migrations_since_partition = 0;
+};
+
+// Attributes of a snapshot file that readers need without the case file.
+struct SnapshotInfo {
+  long particles = 0;
+  std::string case_name, scene, placement;
+  double dp = 0, rho = 0, velocity = 0, deadrise = 0, half_breadth = 0, wedge_height = 0, wedge_x = 0,
+         water_depth = 0, gravity = 0, re_density = 0, re_laplacian = 0, t_sep = 0, tank_length = 0;
+};
+
+// Writes the owned particles of every rank (ids 0..n-1 in all) and the state. Collective.
+PetscErrorCode writeSnapshot(MPI_Comm comm, const std::string &path, const Params &p, const ParticleStore &s,
+                             const std::vector<double> &list_x, const std::vector<double> &list_y, long n,
+                             const RunState &state);
+
+// Reads this rank's block of ids into s (all owned; the caller migrates them to their cells)
+// and, if wanted, the state. A file that is not a complete mpswedge snapshot stops with a
+// message naming `option` (e.g. "-restart") and the file. Collective.
+PetscErrorCode readSnapshot(MPI_Comm comm, const std::string &option, const std::string &path, ParticleStore &s,
+                            std::vector<double> &list_x, std::vector<double> &list_y, SnapshotInfo &info,
+                            RunState *state);
+
+// The scene parameters a restart must keep: stops naming the first that differs.
+PetscErrorCode checkRestartCompatible(MPI_Comm comm, const std::string &path, const SnapshotInfo &info, const Params &p);
+
+// Rewrites the XDMF index of the series (rank 0, atomically): ParaView opens it directly.
+struct SnapshotEntry {
+  std::string file;  // name relative to the XDMF file's directory
+  double t;
+  long step;
+};
+PetscErrorCode writeXdmf(MPI_Comm comm, const std::string &path, long n, const std::vector<SnapshotEntry> &series);
+
+}  // namespace mpswedge

@@ -1,0 +1,139 @@
+// The Simulation's snapshots and restart (the HDF5 format itself is in snapshot.cpp).
+#include "mpswedge/simulation.hpp"
+
+#include "mpswedge/operators.hpp"
+
+#include <dirent.h>
+#include <hdf5.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace mpswedge {
+
+namespace {
+
+// The snapshots of an earlier run up to `last_step`, from their files (rank 0 lists them).
+void recoverSeries(const std::string &output_dir, long last_step, std::vector<SnapshotEntry> &series) {
+  series.clear();
+  const std::string dir = output_dir + "/snapshots";
+  DIR *d = opendir(dir.c_str());
+  if (!d) return;
+  while (dirent *e = readdir(d)) {
+    long step;
+    char tail;
+    if (std::sscanf(e->d_name, "snap_%ld.h%c", &step, &tail) != 2 || step > last_step) continue;
+    const std::string name = e->d_name;
+    if (name.size() < 3 || name.compare(name.size() - 3, 3, ".h5") != 0) continue;
+    hid_t f = H5Fopen((dir + "/" + name).c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    if (f < 0) continue;
+    double t = 0;
+    if (H5Aexists(f, "time") > 0) {
+      hid_t a = H5Aopen(f, "time", H5P_DEFAULT);
+      H5Aread(a, H5T_NATIVE_DOUBLE, &t);
+      H5Aclose(a);
+    }
+    H5Fclose(f);
+    series.push_back({"snapshots/" + name, t, step});
+  }
+  closedir(d);
+  std::sort(series.begin(), series.end(), [](const SnapshotEntry &a, const SnapshotEntry &b) { return a.step < b.step; });
+}
+
+}  // namespace
+
+RunState Simulation::runState() const {
+  RunState st;
+  PetscMPIInt size;
+  MPI_Comm_size(comm_, &size);
+  st.step = step_;
+  st.t = t_;
+  st.ppe_iterations_total = ppe_its_total_;
+  st.t_hist = t_hist_;
+  st.fy_hist = f_hist_;
+  st.fx_hist = fx_hist_;
+  st.pb_hist = pb_hist_;
+  st.front_hist = front_hist_;
+  st.its_hist = its_hist_;
+  st.cell_owner = halo_.cells().owners();
+  st.ranks = size;
+  st.migrations_since_partition = halo_.migrationsSincePartition();
+  return st;
+}
+
+bool Simulation::snapshotDue() const {
+  if (p_.output_interval_steps > 0 && step_ % p_.output_interval_steps == 0) return true;
+  if (p_.output_interval > 0) {
+    const double k = std::floor(t_ / p_.output_interval + 1e-9), prev = std::floor((t_ - p_.dt) / p_.output_interval + 1e-9);
+    return k > prev;
+  }
+  return false;
+}
+
+PetscErrorCode Simulation::writeSnapshotNow() {
+  PetscFunctionBeginUser;
+  const std::string dir = p_.output_dir + "/snapshots";
+  PetscCall(makeOutputDir(comm_, dir));
+  char name[64];
+  std::snprintf(name, sizeof(name), "snap_%06ld.h5", (long)step_);
+  PetscCall(writeSnapshot(comm_, dir + "/" + name, p_, s_, s_.lx, s_.ly, summary_.particles, runState()));
+  series_.push_back({std::string("snapshots/") + name, t_, (long)step_});
+  PetscCall(writeXdmf(comm_, p_.output_dir + "/particles.xmf", summary_.particles, series_));
+  last_snapshot_step_ = step_;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+// Resumes exactly where the snapshot was taken. The particles are first placed by where
+// the last neighbour list was built (as ownership and ghosts were then), the list is
+// rebuilt there, and only then do the particles return to their current positions: the
+// next step sees the same owners, ghosts and list as the uninterrupted run.
+PetscErrorCode Simulation::restartFrom() {
+  SnapshotInfo info;
+  RunState st;
+  PetscMPIInt size, rank;
+  PetscFunctionBeginUser;
+  PetscCallMPI(MPI_Comm_size(comm_, &size));
+  PetscCallMPI(MPI_Comm_rank(comm_, &rank));
+  PetscCall(readSnapshot(comm_, "-restart", p_.restart, s_, s_.lx, s_.ly, info, &st));
+  PetscCheck(info.particles == summary_.particles, comm_, PETSC_ERR_USER_INPUT,
+             "-restart %s: the snapshot holds %ld particles, this case builds %ld; give the case and options "
+             "of the run that wrote it",
+             p_.restart.c_str(), info.particles, summary_.particles);
+  PetscCall(checkRestartCompatible(comm_, p_.restart, info, p_));
+  PetscCheck(st.step <= nsteps_, comm_, PETSC_ERR_USER_INPUT,
+             "-restart %s: the snapshot is at step %ld (t = %g s), past -t_end %g s", p_.restart.c_str(), st.step,
+             st.t, p_.t_end);
+  std::swap(s_.x, s_.lx);
+  std::swap(s_.y, s_.ly);
+  const bool same = st.ranks == size && halo_.restoreOwners(st.cell_owner, st.migrations_since_partition);
+  if (!same) PetscCall(halo_.partitionBy(s_));
+  Escape e;
+  PetscCall(halo_.migrate(s_, e, false));
+  PetscCheck(e.cause == 0, comm_, PETSC_ERR_FILE_UNEXPECTED, "-restart %s: particle %lld lies outside the tank",
+             p_.restart.c_str(), e.id);
+  PetscCall(halo_.buildGhosts(s_));
+  PetscCall(searchNeighbours());
+  std::swap(s_.x, s_.lx);
+  std::swap(s_.y, s_.ly);
+  PetscCall(halo_.refresh(s_, {&s_.x, &s_.y, &s_.u, &s_.v}));
+
+  step_ = first_step_ = static_cast<PetscInt>(st.step);
+  t_ = st.t;
+  ppe_its_total_ = st.ppe_iterations_total;
+  t_hist_ = st.t_hist;
+  f_hist_ = st.fy_hist;
+  fx_hist_ = st.fx_hist;
+  pb_hist_ = st.pb_hist;
+  front_hist_ = st.front_hist;
+  its_hist_ = st.its_hist;
+  for (std::size_t k = 0; k < t_hist_.size(); ++k) PetscCall(logRow(k));
+  if (!t_hist_.empty()) summary_.front = front_hist_.back();
+  if (rank == 0) recoverSeries(p_.output_dir, st.step, series_);
+  last_snapshot_step_ = step_;
+  PetscCall(PetscPrintf(comm_, "mpswedge: restart from %s at step %ld, t = %g s (written on %ld ranks, %s partition)\n",
+                        p_.restart.c_str(), st.step, st.t, st.ranks, same ? "its" : "a new"));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+}  // namespace mpswedge

@@ -1,0 +1,480 @@
+#include "mpswedge/snapshot.hpp"
+
+#include "mpswedge/output.hpp"
+
+#include <hdf5.h>
+#include <petscsf.h>
+
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <sstream>
+
+namespace mpswedge {
+
+namespace {
+
+constexpr long kVersion = 1;
+
+// Closes an HDF5 handle when it goes out of scope.
+struct Handle {
+  hid_t id;
+  herr_t (*close)(hid_t);
+  Handle(hid_t h, herr_t (*c)(hid_t)) : id(h), close(c) {}
+  ~Handle() {
+    if (id >= 0) close(id);
+  }
+  Handle(const Handle &) = delete;
+  Handle &operator=(const Handle &) = delete;
+  operator hid_t() const { return id; }
+  bool ok() const { return id >= 0; }
+};
+
+// The id range split in contiguous blocks over the ranks, and the star forest from each
+// rank's owned particles (leaves) to the block entries of their ids (roots).
+struct IdBlocks {
+  PetscLayout layout = nullptr;
+  PetscSF sf = nullptr;
+  PetscInt first = 0, count = 0;
+  ~IdBlocks() {
+    (void)PetscSFDestroy(&sf);
+    (void)PetscLayoutDestroy(&layout);
+  }
+};
+
+PetscErrorCode makeLayout(MPI_Comm comm, long n, IdBlocks &b) {
+  PetscFunctionBeginUser;
+  PetscCall(PetscLayoutCreate(comm, &b.layout));
+  PetscCall(PetscLayoutSetSize(b.layout, (PetscInt)n));
+  PetscCall(PetscLayoutSetBlockSize(b.layout, 1));
+  PetscCall(PetscLayoutSetUp(b.layout));
+  PetscCall(PetscLayoutGetRange(b.layout, &b.first, NULL));
+  PetscCall(PetscLayoutGetLocalSize(b.layout, &b.count));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode makeIdBlocks(MPI_Comm comm, const ParticleStore &s, long n, IdBlocks &b) {
+  PetscFunctionBeginUser;
+  PetscCall(makeLayout(comm, n, b));
+  std::vector<PetscInt> ids(s.owned);
+  for (std::size_t i = 0; i < s.owned; ++i) ids[i] = static_cast<PetscInt>(s.id[i]);
+  PetscCall(PetscSFCreate(comm, &b.sf));
+  PetscCall(PetscSFSetGraphLayout(b.sf, b.layout, (PetscInt)s.owned, NULL, PETSC_COPY_VALUES, ids.data()));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+// The owned values of a field, in this rank's id block.
+template <class T>
+PetscErrorCode toBlock(const IdBlocks &b, MPI_Datatype type, const std::vector<T> &field, std::vector<T> &block) {
+  PetscFunctionBeginUser;
+  block.assign(static_cast<std::size_t>(b.count), T());
+  PetscCall(PetscSFReduceBegin(b.sf, type, field.data(), block.data(), MPI_REPLACE));
+  PetscCall(PetscSFReduceEnd(b.sf, type, field.data(), block.data(), MPI_REPLACE));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+std::vector<double> interleave(const std::vector<double> &a, const std::vector<double> &b) {
+  std::vector<double> out(2 * a.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    out[2 * i] = a[i];
+    out[2 * i + 1] = b[i];
+  }
+  return out;
+}
+
+// Collective write of rows [first, first + count) of an (n x ncomp) dataset.
+herr_t writeRows(hid_t file, const char *name, hid_t type, hsize_t n, hsize_t ncomp, hsize_t first, hsize_t count,
+                 const void *buf) {
+  const int rank = ncomp > 1 ? 2 : 1;
+  hsize_t dims[2] = {n, ncomp}, start[2] = {first, 0}, cnt[2] = {count, ncomp};
+  Handle space(H5Screate_simple(rank, dims, NULL), H5Sclose);
+  Handle dset(H5Dcreate2(file, name, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose);
+  if (!space.ok() || !dset.ok()) return -1;
+  if (n == 0) return 0;  // an empty dataset has no storage to write (the history at step 0)
+  Handle mem(H5Screate_simple(rank, cnt, NULL), H5Sclose);
+  if (count > 0) {
+    if (H5Sselect_hyperslab(space, H5S_SELECT_SET, start, NULL, cnt, NULL) < 0) return -1;
+  } else {
+    H5Sselect_none(space);
+    H5Sselect_none(mem);
+  }
+  Handle xfer(H5Pcreate(H5P_DATASET_XFER), H5Pclose);
+  H5Pset_dxpl_mpio(xfer, H5FD_MPIO_COLLECTIVE);
+  return H5Dwrite(dset, type, mem, space, xfer, buf);
+}
+
+// Collective read of rows [first, first + count); the dataset must have n rows of ncomp.
+herr_t readRows(hid_t file, const char *name, hid_t type, hsize_t n, hsize_t ncomp, hsize_t first, hsize_t count,
+                void *buf) {
+  if (H5Lexists(file, name, H5P_DEFAULT) <= 0) return -2;
+  Handle dset(H5Dopen2(file, name, H5P_DEFAULT), H5Dclose);
+  if (!dset.ok()) return -2;
+  Handle space(H5Dget_space(dset), H5Sclose);
+  const int rank = ncomp > 1 ? 2 : 1;
+  hsize_t dims[2] = {0, 1};
+  if (H5Sget_simple_extent_ndims(space) != rank) return -3;
+  H5Sget_simple_extent_dims(space, dims, NULL);
+  if (dims[0] != n || (rank == 2 && dims[1] != ncomp)) return -3;
+  if (n == 0) return 0;
+  hsize_t start[2] = {first, 0}, cnt[2] = {count, ncomp};
+  Handle mem(H5Screate_simple(rank, cnt, NULL), H5Sclose);
+  if (count > 0) {
+    if (H5Sselect_hyperslab(space, H5S_SELECT_SET, start, NULL, cnt, NULL) < 0) return -1;
+  } else {
+    H5Sselect_none(space);
+    H5Sselect_none(mem);
+  }
+  Handle xfer(H5Pcreate(H5P_DATASET_XFER), H5Pclose);
+  H5Pset_dxpl_mpio(xfer, H5FD_MPIO_COLLECTIVE);
+  return H5Dread(dset, type, mem, space, xfer, buf) < 0 ? -4 : 0;
+}
+
+// Length of a 1-D dataset, -1 when absent.
+long datasetLength(hid_t file, const char *name) {
+  if (H5Lexists(file, name, H5P_DEFAULT) <= 0) return -1;
+  Handle dset(H5Dopen2(file, name, H5P_DEFAULT), H5Dclose);
+  Handle space(H5Dget_space(dset), H5Sclose);
+  hsize_t dims[2] = {0, 0};
+  if (H5Sget_simple_extent_ndims(space) != 1) return -1;
+  H5Sget_simple_extent_dims(space, dims, NULL);
+  return static_cast<long>(dims[0]);
+}
+
+herr_t writeAttr(hid_t obj, const char *name, double v) {
+  Handle space(H5Screate(H5S_SCALAR), H5Sclose);
+  Handle a(H5Acreate2(obj, name, H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+  return a.ok() ? H5Awrite(a, H5T_NATIVE_DOUBLE, &v) : -1;
+}
+herr_t writeAttr(hid_t obj, const char *name, long v) {
+  Handle space(H5Screate(H5S_SCALAR), H5Sclose);
+  Handle a(H5Acreate2(obj, name, H5T_NATIVE_LONG, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+  return a.ok() ? H5Awrite(a, H5T_NATIVE_LONG, &v) : -1;
+}
+herr_t writeAttr(hid_t obj, const char *name, const std::string &v) {
+  Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
+  H5Tset_size(type, v.size() + 1);
+  Handle space(H5Screate(H5S_SCALAR), H5Sclose);
+  Handle a(H5Acreate2(obj, name, type, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+  return a.ok() ? H5Awrite(a, type, v.c_str()) : -1;
+}
+bool readAttr(hid_t obj, const char *name, double &v) {
+  if (H5Aexists(obj, name) <= 0) return false;
+  Handle a(H5Aopen(obj, name, H5P_DEFAULT), H5Aclose);
+  return H5Aread(a, H5T_NATIVE_DOUBLE, &v) >= 0;
+}
+bool readAttr(hid_t obj, const char *name, long &v) {
+  if (H5Aexists(obj, name) <= 0) return false;
+  Handle a(H5Aopen(obj, name, H5P_DEFAULT), H5Aclose);
+  return H5Aread(a, H5T_NATIVE_LONG, &v) >= 0;
+}
+bool readAttr(hid_t obj, const char *name, std::string &v) {
+  if (H5Aexists(obj, name) <= 0) return false;
+  Handle a(H5Aopen(obj, name, H5P_DEFAULT), H5Aclose);
+  Handle type(H5Aget_type(a), H5Tclose);
+  std::vector<char> buf(H5Tget_size(type) + 1, 0);
+  Handle mtype(H5Tcopy(type), H5Tclose);
+  if (H5Aread(a, mtype, buf.data()) < 0) return false;
+  v = buf.data();
+  return true;
+}
+
+const char *sceneName(SceneType s) {
+  return s == SceneType::Wedge ? "wedge" : s == SceneType::Hydrostatic ? "hydrostatic" : "dambreak";
+}
+
+// Every parameter that defines the run, as attributes of the file's root group.
+std::vector<std::pair<const char *, double>> numericParams(const Params &p) {
+  return {{"tank_length", p.tank_length}, {"tank_height", p.tank_height}, {"water_depth", p.water_depth},
+          {"water_length", p.water_length}, {"wall_layers", double(p.wall_layers)},
+          {"dummy_layers", double(p.dummy_layers)}, {"dp", p.dp}, {"dt", p.dt}, {"t_end", p.t_end},
+          {"re_density", p.re_density}, {"re_laplacian", p.re_laplacian}, {"rho", p.rho}, {"nu", p.nu},
+          {"gravity", p.gravity}, {"velocity", p.velocity}, {"deadrise", p.deadrise},
+          {"wedge_half_breadth", p.scene == SceneType::Wedge ? p.wedgeHalfBreadth() : 0.0},
+          {"wedge_height", p.scene == SceneType::Wedge ? p.wedgeHeightValue() : 0.0}, {"wedge_x", p.wedge_x},
+          {"t_sep", p.scene == SceneType::Wedge ? p.tSeparation() : 0.0}, {"ppe_gamma", p.ppe_gamma},
+          {"surface_alpha", p.surface_alpha}, {"surface_beta", p.surface_beta},
+          {"surface_beta_low", p.surface_beta_low}, {"clamp_negative_pressure", double(p.clamp_negative_pressure)},
+          {"collision_distance", p.collision_distance}, {"collision_restitution", p.collision_restitution},
+          {"window_start", p.window_start}, {"window_end", p.window_end}};
+}
+
+}  // namespace
+
+PetscErrorCode writeSnapshot(MPI_Comm comm, const std::string &path, const Params &p, const ParticleStore &s,
+                             const std::vector<double> &list_x, const std::vector<double> &list_y, long n,
+                             const RunState &state) {
+  PetscMPIInt rank;
+  IdBlocks b;
+  PetscFunctionBeginUser;
+  PetscCallMPI(MPI_Comm_rank(comm, &rank));
+  PetscCall(makeIdBlocks(comm, s, n, b));
+  std::vector<std::int64_t> id;
+  std::vector<int> kind, body;
+  std::vector<char> surf;
+  std::vector<double> x, y, u, v, pr, nd, nx, ny, ds, lx, ly;
+  PetscCall(toBlock(b, MPI_INT64_T, s.id, id));
+  PetscCall(toBlock(b, MPI_INT, s.kind, kind));
+  PetscCall(toBlock(b, MPI_INT, s.body, body));
+  PetscCall(toBlock(b, MPI_CHAR, s.surface, surf));
+  PetscCall(toBlock(b, MPI_DOUBLE, s.x, x));
+  PetscCall(toBlock(b, MPI_DOUBLE, s.y, y));
+  PetscCall(toBlock(b, MPI_DOUBLE, s.u, u));
+  PetscCall(toBlock(b, MPI_DOUBLE, s.v, v));
+  PetscCall(toBlock(b, MPI_DOUBLE, s.p, pr));
+  PetscCall(toBlock(b, MPI_DOUBLE, s.n, nd));
+  PetscCall(toBlock(b, MPI_DOUBLE, s.nx, nx));
+  PetscCall(toBlock(b, MPI_DOUBLE, s.ny, ny));
+  PetscCall(toBlock(b, MPI_DOUBLE, s.ds, ds));
+  PetscCall(toBlock(b, MPI_DOUBLE, list_x, lx));
+  PetscCall(toBlock(b, MPI_DOUBLE, list_y, ly));
+  std::vector<int> surface(surf.begin(), surf.end());  // int for ParaView
+  long bad = 0;
+  for (PetscInt k = 0; k < b.count; ++k) bad += id[k] != b.first + k;
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &bad, 1, MPI_LONG, MPI_SUM, comm));
+  PetscCheck(bad == 0, comm, PETSC_ERR_PLIB, "snapshot %s: %ld particle ids missing or duplicated", path.c_str(), bad);
+
+  const std::string tmp = path + ".tmp";
+  H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+  int ok = 1;
+  {
+    Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+    H5Pset_fapl_mpio(fapl, comm, MPI_INFO_NULL);
+    Handle file(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl), H5Fclose);
+    PetscCheck(file.ok(), comm, PETSC_ERR_FILE_OPEN, "cannot create snapshot %s", tmp.c_str());
+    const hsize_t N = n, f = b.first, c = b.count;
+    auto w = [&](const char *name, hid_t type, hsize_t ncomp, const void *buf) {
+      ok = ok && writeRows(file, name, type, N, ncomp, f, c, buf) >= 0;
+    };
+    w("id", H5T_NATIVE_INT64, 1, id.data());
+    w("kind", H5T_NATIVE_INT, 1, kind.data());
+    w("body", H5T_NATIVE_INT, 1, body.data());
+    w("position", H5T_NATIVE_DOUBLE, 2, interleave(x, y).data());
+    w("velocity", H5T_NATIVE_DOUBLE, 2, interleave(u, v).data());
+    w("pressure", H5T_NATIVE_DOUBLE, 1, pr.data());
+    w("number_density", H5T_NATIVE_DOUBLE, 1, nd.data());
+    w("free_surface", H5T_NATIVE_INT, 1, surface.data());
+    w("normal", H5T_NATIVE_DOUBLE, 2, interleave(nx, ny).data());
+    w("ds", H5T_NATIVE_DOUBLE, 1, ds.data());
+    w("list_position", H5T_NATIVE_DOUBLE, 2, interleave(lx, ly).data());
+    // The history and the decomposition are the same on every rank: rank 0 writes them.
+    {
+      Handle g(H5Gcreate2(file, "history", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+      const hsize_t m = state.t_hist.size(), mine = rank == 0 ? m : 0;
+      const std::vector<double> *cols[] = {&state.t_hist,  &state.fy_hist,    &state.fx_hist,
+                                           &state.pb_hist, &state.front_hist, &state.its_hist};
+      const char *names[] = {"t", "Fy", "Fy_exchange", "p_bottom", "front", "ppe_iterations"};
+      for (int k = 0; k < 6; ++k) ok = ok && writeRows(g, names[k], H5T_NATIVE_DOUBLE, m, 1, 0, mine, cols[k]->data()) >= 0;
+    }
+    {
+      Handle g(H5Gcreate2(file, "decomposition", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+      const hsize_t m = state.cell_owner.size();
+      ok = ok && writeRows(g, "cell_owner", H5T_NATIVE_INT, m, 1, 0, rank == 0 ? m : 0, state.cell_owner.data()) >= 0;
+      ok = ok && writeAttr(g, "ranks", state.ranks) >= 0;
+      ok = ok && writeAttr(g, "migrations_since_partition", state.migrations_since_partition) >= 0;
+    }
+    ok = ok && writeAttr(file, "mpswedge_snapshot_version", kVersion) >= 0;
+    ok = ok && writeAttr(file, "particles", n) >= 0;
+    ok = ok && writeAttr(file, "step", state.step) >= 0;
+    ok = ok && writeAttr(file, "time", state.t) >= 0;
+    ok = ok && writeAttr(file, "ppe_iterations_total", state.ppe_iterations_total) >= 0;
+    ok = ok && writeAttr(file, "case", p.case_name) >= 0;
+    ok = ok && writeAttr(file, "scene", std::string(sceneName(p.scene))) >= 0;
+    ok = ok && writeAttr(file, "placement", std::string(p.placement == Placement::Lattice ? "lattice" : "conforming")) >= 0;
+    ok = ok && writeAttr(file, "wall_pressure", std::string(p.wall_pressure == WallPressure::Neumann ? "neumann" : "poisson")) >= 0;
+    ok = ok && writeAttr(file, "pressure_gradient", std::string(p.pressure_gradient == GradientForm::Min ? "min" : "sum")) >= 0;
+    for (const auto &kv : numericParams(p)) ok = ok && writeAttr(file, kv.first, kv.second) >= 0;
+    {
+      char *all = nullptr;
+      PetscCall(PetscOptionsGetAll(NULL, &all));
+      ok = ok && writeAttr(file, "options", std::string(all ? all : "")) >= 0;
+      PetscCall(PetscFree(all));
+    }
+  }
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &ok, 1, MPI_INT, MPI_MIN, comm));
+  PetscCheck(ok, comm, PETSC_ERR_FILE_WRITE, "cannot write snapshot %s", tmp.c_str());
+  // Complete on disk (the file is closed by every rank): only now does it get its name.
+  PetscCallMPI(MPI_Barrier(comm));
+  if (rank == 0) ok = std::rename(tmp.c_str(), path.c_str()) == 0;
+  PetscCallMPI(MPI_Bcast(&ok, 1, MPI_INT, 0, comm));
+  PetscCheck(ok, comm, PETSC_ERR_FILE_WRITE, "cannot rename %s to %s", tmp.c_str(), path.c_str());
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode readSnapshot(MPI_Comm comm, const std::string &option, const std::string &path, ParticleStore &s,
+                            std::vector<double> &list_x, std::vector<double> &list_y, SnapshotInfo &info,
+                            RunState *state) {
+  PetscFunctionBeginUser;
+  const char *opt = option.c_str(), *file_name = path.c_str();
+  H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+  {
+    FILE *f = std::fopen(file_name, "rb");
+    PetscCheck(f, comm, PETSC_ERR_FILE_OPEN, "%s %s: cannot open the file", opt, file_name);
+    std::fclose(f);
+  }
+  PetscCheck(H5Fis_hdf5(file_name) > 0, comm, PETSC_ERR_FILE_UNEXPECTED, "%s %s: not an HDF5 file", opt, file_name);
+  Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+  H5Pset_fapl_mpio(fapl, comm, MPI_INFO_NULL);
+  Handle file(H5Fopen(file_name, H5F_ACC_RDONLY, fapl), H5Fclose);
+  PetscCheck(file.ok(), comm, PETSC_ERR_FILE_UNEXPECTED,
+             "%s %s: the HDF5 file cannot be opened (truncated or damaged?)", opt, file_name);
+  long version = 0, n = 0;
+  PetscCheck(readAttr(file, "mpswedge_snapshot_version", version) && readAttr(file, "particles", n), comm,
+             PETSC_ERR_FILE_UNEXPECTED, "%s %s: an HDF5 file, but not an mpswedge snapshot", opt, file_name);
+  PetscCheck(version == kVersion, comm, PETSC_ERR_FILE_UNEXPECTED,
+             "%s %s: snapshot format version %ld, this mpswedge reads version %ld", opt, file_name, version, kVersion);
+  info = SnapshotInfo{};
+  info.particles = n;
+  bool attrs = readAttr(file, "case", info.case_name) && readAttr(file, "scene", info.scene) &&
+               readAttr(file, "placement", info.placement) && readAttr(file, "dp", info.dp) &&
+               readAttr(file, "rho", info.rho) && readAttr(file, "velocity", info.velocity) &&
+               readAttr(file, "deadrise", info.deadrise) && readAttr(file, "wedge_half_breadth", info.half_breadth) &&
+               readAttr(file, "wedge_height", info.wedge_height) && readAttr(file, "wedge_x", info.wedge_x) &&
+               readAttr(file, "water_depth", info.water_depth) && readAttr(file, "gravity", info.gravity) &&
+               readAttr(file, "re_density", info.re_density) && readAttr(file, "re_laplacian", info.re_laplacian) &&
+               readAttr(file, "t_sep", info.t_sep) && readAttr(file, "tank_length", info.tank_length);
+  PetscCheck(attrs, comm, PETSC_ERR_FILE_UNEXPECTED, "%s %s: a snapshot attribute is missing", opt, file_name);
+
+  IdBlocks b;
+  PetscCall(makeLayout(comm, n, b));
+  const hsize_t N = n, f = b.first, c = b.count;
+  const std::size_t m = static_cast<std::size_t>(b.count);
+  s = ParticleStore{};
+  s.resize(m);
+  s.owned = m;
+  std::vector<int> surface(m);
+  std::vector<double> pos(2 * m), vel(2 * m), nrm(2 * m), lpos(2 * m);
+  const char *failed = nullptr;
+  int code = 0;
+  auto r = [&](const char *name, hid_t type, hsize_t ncomp, void *buf) {
+    if (failed) return;
+    code = readRows(file, name, type, N, ncomp, f, c, buf);
+    if (code < 0) failed = name;
+  };
+  r("id", H5T_NATIVE_INT64, 1, s.id.data());
+  r("kind", H5T_NATIVE_INT, 1, s.kind.data());
+  r("body", H5T_NATIVE_INT, 1, s.body.data());
+  r("position", H5T_NATIVE_DOUBLE, 2, pos.data());
+  r("velocity", H5T_NATIVE_DOUBLE, 2, vel.data());
+  r("pressure", H5T_NATIVE_DOUBLE, 1, s.p.data());
+  r("number_density", H5T_NATIVE_DOUBLE, 1, s.n.data());
+  r("free_surface", H5T_NATIVE_INT, 1, surface.data());
+  r("normal", H5T_NATIVE_DOUBLE, 2, nrm.data());
+  r("ds", H5T_NATIVE_DOUBLE, 1, s.ds.data());
+  r("list_position", H5T_NATIVE_DOUBLE, 2, lpos.data());
+  int status[2] = {failed ? 1 : 0, code};
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, status, 1, MPI_INT, MPI_MAX, comm));
+  PetscCheck(!status[0], comm, PETSC_ERR_FILE_UNEXPECTED,
+             "%s %s: dataset /%s is %s (the file is truncated, damaged or not a complete snapshot)", opt, file_name,
+             failed ? failed : "?",
+             code == -2 ? "missing" : code == -3 ? "of the wrong shape" : "unreadable");
+  list_x.resize(m);
+  list_y.resize(m);
+  long bad = 0;
+  for (std::size_t i = 0; i < m; ++i) {
+    s.x[i] = pos[2 * i];
+    s.y[i] = pos[2 * i + 1];
+    s.u[i] = vel[2 * i];
+    s.v[i] = vel[2 * i + 1];
+    s.nx[i] = nrm[2 * i];
+    s.ny[i] = nrm[2 * i + 1];
+    list_x[i] = lpos[2 * i];
+    list_y[i] = lpos[2 * i + 1];
+    s.surface[i] = static_cast<char>(surface[i]);
+    bad += s.id[i] != static_cast<std::int64_t>(b.first + i) || s.kind[i] < 0 || s.kind[i] > 2;
+  }
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &bad, 1, MPI_LONG, MPI_SUM, comm));
+  PetscCheck(bad == 0, comm, PETSC_ERR_FILE_UNEXPECTED, "%s %s: %ld rows with a wrong id or kind", opt, file_name, bad);
+  if (state) {
+    RunState &st = *state;
+    st = RunState{};
+    PetscCheck(readAttr(file, "step", st.step) && readAttr(file, "time", st.t) &&
+                   readAttr(file, "ppe_iterations_total", st.ppe_iterations_total),
+               comm, PETSC_ERR_FILE_UNEXPECTED, "%s %s: the step or time attribute is missing", opt, file_name);
+    const long len = datasetLength(file, "history/t");
+    PetscCheck(len == st.step, comm, PETSC_ERR_FILE_UNEXPECTED, "%s %s: /history has %ld rows for step %ld", opt,
+               file_name, len, st.step);
+    std::vector<double> *cols[] = {&st.t_hist, &st.fy_hist, &st.fx_hist, &st.pb_hist, &st.front_hist, &st.its_hist};
+    const char *names[] = {"history/t", "history/Fy", "history/Fy_exchange", "history/p_bottom", "history/front",
+                           "history/ppe_iterations"};
+    int bad_hist = 0;
+    for (int k = 0; k < 6; ++k) {
+      cols[k]->resize(static_cast<std::size_t>(len));
+      bad_hist |= readRows(file, names[k], H5T_NATIVE_DOUBLE, len, 1, 0, len, cols[k]->data()) < 0;
+    }
+    const long ncell = datasetLength(file, "decomposition/cell_owner");
+    bad_hist |= ncell < 0;
+    if (ncell >= 0) {
+      st.cell_owner.resize(static_cast<std::size_t>(ncell));
+      bad_hist |= readRows(file, "decomposition/cell_owner", H5T_NATIVE_INT, ncell, 1, 0, ncell, st.cell_owner.data()) < 0;
+      Handle g(H5Gopen2(file, "decomposition", H5P_DEFAULT), H5Gclose);
+      bad_hist |= !readAttr(g, "ranks", st.ranks) || !readAttr(g, "migrations_since_partition", st.migrations_since_partition);
+    }
+    PetscCheck(!bad_hist, comm, PETSC_ERR_FILE_UNEXPECTED, "%s %s: /history or /decomposition is incomplete", opt,
+               file_name);
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode checkRestartCompatible(MPI_Comm comm, const std::string &path, const SnapshotInfo &info, const Params &p) {
+  PetscFunctionBeginUser;
+  const struct {
+    const char *name;
+    double file, run;
+  } keep[] = {{"dp", info.dp, p.dp},
+              {"re_density", info.re_density, p.re_density},
+              {"re_laplacian", info.re_laplacian, p.re_laplacian},
+              {"water_depth", info.water_depth, p.water_depth},
+              {"tank_length", info.tank_length, p.tank_length},
+              {"deadrise", info.deadrise, p.deadrise},
+              {"velocity", info.velocity, p.velocity},
+              {"wedge_x", info.wedge_x, p.wedge_x},
+              {"rho", info.rho, p.rho}};
+  for (const auto &k : keep)
+    PetscCheck(std::fabs(k.file - k.run) <= 1e-12 * std::max(1.0, std::fabs(k.file)), comm, PETSC_ERR_USER_INPUT,
+               "-restart %s: the snapshot has -%s %g, this run -%s %g; a restart must keep the scene's parameters",
+               path.c_str(), k.name, k.file, k.name, k.run);
+  PetscCheck(info.scene == std::string(sceneName(p.scene)), comm, PETSC_ERR_USER_INPUT,
+             "-restart %s: the snapshot is of a %s scene, this run a %s scene", path.c_str(), info.scene.c_str(),
+             sceneName(p.scene));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode writeXdmf(MPI_Comm comm, const std::string &path, long n, const std::vector<SnapshotEntry> &series) {
+  PetscFunctionBeginUser;
+  std::ostringstream x;
+  x << "<?xml version=\"1.0\" ?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
+    << "  <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+  auto item = [&](const std::string &file, const char *dataset, const char *type, int prec, int ncomp) {
+    x << "     <DataItem Dimensions=\"" << n;
+    if (ncomp > 1) x << " " << ncomp;
+    x << "\" NumberType=\"" << type << "\" Precision=\"" << prec << "\" Format=\"HDF\">" << file << ":/" << dataset
+      << "</DataItem>\n";
+  };
+  for (const auto &e : series) {
+    char t[64];
+    std::snprintf(t, sizeof(t), "%.9g", e.t);
+    x << "   <Grid Name=\"step " << e.step << "\" GridType=\"Uniform\">\n    <Time Value=\"" << t << "\"/>\n"
+      << "    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n << "\" NodesPerElement=\"1\"/>\n"
+      << "    <Geometry GeometryType=\"XY\">\n";
+    item(e.file, "position", "Float", 8, 2);
+    x << "    </Geometry>\n";
+    const struct {
+      const char *name, *type;
+      int prec, ncomp;
+    } attrs[] = {{"pressure", "Float", 8, 1}, {"velocity", "Float", 8, 2},     {"number_density", "Float", 8, 1},
+                 {"free_surface", "Int", 4, 1}, {"kind", "Int", 4, 1},         {"body", "Int", 4, 1},
+                 {"id", "Int", 8, 1}};
+    for (const auto &a : attrs) {
+      x << "    <Attribute Name=\"" << a.name << "\" AttributeType=\"" << (a.ncomp > 1 ? "Vector" : "Scalar")
+        << "\" Center=\"Node\">\n";
+      item(e.file, a.name, a.type, a.prec, a.ncomp);
+      x << "    </Attribute>\n";
+    }
+    x << "   </Grid>\n";
+  }
+  x << "  </Grid>\n </Domain>\n</Xdmf>\n";
+  PetscCall(writeFileAtomic(comm, path, x.str()));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+}  // namespace mpswedge
