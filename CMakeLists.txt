@@ -17,7 +17,7 @@ find_library(METIS_LIBRARY metis REQUIRED)
 
 # The library holds the whole solver; the executable and the tests link it.
 file(GLOB MPSWEDGE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
-list(REMOVE_ITEM MPSWEDGE_SOURCES ${CMAKE_SOURCE_DIR}/src/main.cpp)
+list(REMOVE_ITEM MPSWEDGE_SOURCES ${CMAKE_SOURCE_DIR}/src/main.cpp ${CMAKE_SOURCE_DIR}/src/post_main.cpp)
 add_library(mpswedge_lib ${MPSWEDGE_SOURCES})
 target_include_directories(mpswedge_lib PUBLIC ${CMAKE_SOURCE_DIR}/include ${METIS_INCLUDE_DIR})
 target_link_libraries(mpswedge_lib PUBLIC PkgConfig::PETSC PkgConfig::HDF5 ${METIS_LIBRARY} MPI::MPI_CXX MPI::MPI_C)
@@ -26,6 +26,8 @@ target_compile_options(mpswedge_lib PRIVATE -Wall -Wextra)
 
 add_executable(mpswedge src/main.cpp)
 target_link_libraries(mpswedge PRIVATE mpswedge_lib)
+add_executable(mpswedge-post src/post_main.cpp)
+target_link_libraries(mpswedge-post PRIVATE mpswedge_lib)
 
 include(CTest)
 if(BUILD_TESTING)

@@ -1,5 +1,6 @@
 #include "mpswedge/reference.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -29,6 +30,25 @@ double mlm(double deg) {
   const double ss = std::sqrt(1.0 - u * u);
   const double I = k * std::asin(ss) - 0.5 * s2 * ss - 0.5 * c2 * std::atanh(ss);
   return 2.0 * k * I;
+}
+
+double mlmSurfaceZero(double deg) {
+  const double b = rad(deg), k = wagnerK(deg);
+  const double s2 = std::pow(std::sin(b), 2), c2 = std::pow(std::cos(b), 2);
+  const double u = (k - std::sqrt(k * k - s2 * c2)) / s2;
+  return std::sqrt(1.0 - u * u);
+}
+
+double mlmPressure(double deg, double s) {
+  s = std::fabs(s);
+  if (s >= mlmSurfaceZero(deg)) return 0.0;
+  const double tb2 = std::pow(std::tan(rad(deg)), 2), k = wagnerK(deg);
+  return std::max(0.0, k / std::sqrt(1 - s * s) - 0.5 - s * s / (2 * (1 - s * s) * (1 + tb2)));
+}
+
+double exactSprayRoot(double deg) {
+  static const double t[][2] = {{30, 0.424}, {40, 0.289}, {45, 0.167}};
+  return lookup(deg, t, 3);
 }
 
 double exactSimilarity(double deg) {

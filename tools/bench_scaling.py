@@ -47,7 +47,7 @@ def run(args, ranks, tag):
     cmd = ["mpirun", "-n", str(ranks)]
     if ranks > os.cpu_count():
         cmd.append("--oversubscribe")
-    cmd += [os.path.join(ROOT, "build", "mpswedge"), "-case", args.case, "-dp", str(args.dp),
+    cmd += [args.exe, "-case", args.case, "-dp", str(args.dp),
             "-output_dir", out, "-log_view", ":" + log, "-progress_interval", "100000"]
     if not args.full:
         dt = args.dt
@@ -72,6 +72,7 @@ def main():
     ap.add_argument("--full", action="store_true", help="run to the case's t_end with its dt")
     ap.add_argument("--ranks", type=int, nargs="+", default=[1, 2])
     ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument("--exe", default=os.path.join(ROOT, "build", "mpswedge"), help="the mpswedge binary")
     ap.add_argument("--out", default=os.path.join(ROOT, "out", "bench-scaling"))
     ap.add_argument("extra", nargs="*", help="more mpswedge options (after --)")
     args = ap.parse_args()

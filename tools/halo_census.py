@@ -20,7 +20,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 def census(args, n):
     out = os.path.join(args.out, f"n{n}")
     cmd = ["mpirun", "--oversubscribe", "--mca", "mpi_yield_when_idle", "1", "-n", str(n),
-           os.path.join(ROOT, "build", "mpswedge"), "-case", args.case, "-dp", str(args.dp),
+           args.exe, "-case", args.case, "-dp", str(args.dp),
            "-t_end", repr(args.steps * args.dt), "-dt", repr(args.dt), "-output_dir", out,
            "-progress_interval", "100000"]
     env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
@@ -37,6 +37,7 @@ def main():
     ap.add_argument("--dt", type=float, default=0.0002)
     ap.add_argument("--steps", type=int, default=20)
     ap.add_argument("--ranks", type=int, nargs="+", default=[2, 4, 8, 16])
+    ap.add_argument("--exe", default=os.path.join(ROOT, "build", "mpswedge"), help="the mpswedge binary")
     ap.add_argument("--out", default=os.path.join(ROOT, "out", "halo-census"))
     args = ap.parse_args()
     rows = []

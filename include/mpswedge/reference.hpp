@@ -10,6 +10,14 @@ double mlm(double deadrise_deg);        // modified Logvinovich model (Korobkin 
 double wagnerK(double deadrise_deg);    // k = pi / (2 tan b), wetted half-width c = k V t
 double wagnerPeakCp(double deadrise_deg);  // Cp_max = k^2
 
+// MLM pressure p / (rho V^2) at s = x / c (c = k V t); zero from s* on (where it would be < 0).
+double mlmPressure(double deadrise_deg, double s);
+double mlmSurfaceZero(double deadrise_deg);  // s*
+
+// Exact similarity solution: spray-root height above the still water, z / (V t), at 30, 40
+// and 45 deg (60 deg has no root peak); NaN elsewhere.
+double exactSprayRoot(double deadrise_deg);
+
 // Exact similarity solution (tabulated at 30, 40, 45 and 60 deg); NaN at other angles.
 double exactSimilarity(double deadrise_deg);
 double exactSimilarityUncertainty(double deadrise_deg);

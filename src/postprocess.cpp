@@ -1,0 +1,276 @@
+#include "mpswedge/postprocess.hpp"
+
+#include "mpswedge/force.hpp"
+#include "mpswedge/output.hpp"
+#include "mpswedge/reference.hpp"
+#include "mpswedge/snapshot.hpp"
+
+#include <dirent.h>
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <sstream>
+
+namespace mpswedge {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+struct Snap {
+  std::string path;
+  long step;
+};
+
+std::vector<Snap> listSnapshots(const std::string &dir) {
+  std::vector<Snap> out;
+  DIR *d = opendir((dir + "/snapshots").c_str());
+  if (!d) return out;
+  while (dirent *e = readdir(d)) {
+    long step;
+    const std::string name = e->d_name;
+    if (std::sscanf(e->d_name, "snap_%ld", &step) == 1 && name.size() > 3 && name.compare(name.size() - 3, 3, ".h5") == 0)
+      out.push_back({dir + "/snapshots/" + name, step});
+  }
+  closedir(d);
+  std::sort(out.begin(), out.end(), [](const Snap &a, const Snap &b) { return a.step < b.step; });
+  return out;
+}
+
+// Fy per step from force.csv (third column), empty when there is none.
+std::map<long, double> readForceCsv(const std::string &path) {
+  std::map<long, double> f;
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  while (std::getline(in, line)) {
+    std::istringstream ls(line);
+    std::string step, t, fy;
+    if (std::getline(ls, step, ',') && std::getline(ls, t, ',') && std::getline(ls, fy, ','))
+      f[std::stol(step)] = std::stod(fy);
+  }
+  return f;
+}
+
+// Gathers rows of `width` doubles from every rank to rank 0.
+PetscErrorCode gatherRows(MPI_Comm comm, const std::vector<double> &mine, std::vector<double> &all) {
+  PetscMPIInt size, rank;
+  PetscFunctionBeginUser;
+  PetscCallMPI(MPI_Comm_size(comm, &size));
+  PetscCallMPI(MPI_Comm_rank(comm, &rank));
+  int count = static_cast<int>(mine.size());
+  std::vector<int> counts(size), displs(size, 0);
+  PetscCallMPI(MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm));
+  for (int r = 1; r < size; ++r) displs[r] = displs[r - 1] + counts[r - 1];
+  all.assign(rank == 0 ? displs[size - 1] + counts[size - 1] : 0, 0.0);
+  PetscCallMPI(MPI_Gatherv(mine.data(), count, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE, 0, comm));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+// Angle (deg, from horizontal) of the principal axis of a point cloud; NaN under 10 points.
+double principalAngle(const std::vector<double> &x, const std::vector<double> &y) {
+  if (x.size() < 10) return kNaN;
+  double mx = 0, my = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) mx += x[i], my += y[i];
+  mx /= x.size();
+  my /= y.size();
+  double sxx = 0, syy = 0, sxy = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    sxx += (x[i] - mx) * (x[i] - mx);
+    syy += (y[i] - my) * (y[i] - my);
+    sxy += (x[i] - mx) * (y[i] - my);
+  }
+  const double theta = 0.5 * std::atan2(2 * sxy, sxx - syy);
+  return std::fabs(theta) * 180.0 / M_PI;
+}
+
+}  // namespace
+
+PetscErrorCode postProcess(MPI_Comm comm, const PostOptions &opt, PostResult &result) {
+  PetscMPIInt rank;
+  PetscFunctionBeginUser;
+  PetscCallMPI(MPI_Comm_rank(comm, &rank));
+  result = PostResult{};
+  const bool single = opt.input.size() > 3 && opt.input.compare(opt.input.size() - 3, 3, ".h5") == 0;
+  std::vector<Snap> snaps;
+  std::string dir = opt.input;
+  if (single) {
+    snaps.push_back({opt.input, -1});
+    const auto slash = opt.input.rfind('/');
+    dir = slash == std::string::npos ? "." : opt.input.substr(0, slash);
+    if (dir.size() >= 10 && dir.compare(dir.size() - 10, 10, "/snapshots") == 0) dir = dir.substr(0, dir.size() - 10);
+  } else {
+    struct stat st;
+    PetscCheck(stat(dir.c_str(), &st) == 0 && S_ISDIR(st.st_mode), comm, PETSC_ERR_USER_INPUT,
+               "mpswedge-post %s: no such directory (give a run's -output_dir or a snapshot file)", dir.c_str());
+    snaps = listSnapshots(dir);
+    PetscCheck(!snaps.empty(), comm, PETSC_ERR_USER_INPUT,
+               "mpswedge-post %s: no snapshots in %s/snapshots (run mpswedge with -output_interval or "
+               "-output_interval_steps)",
+               dir.c_str(), dir.c_str());
+  }
+  const std::string out = dir + "/post";
+  PetscCall(makeOutputDir(comm, out));
+  const auto csv_force = rank == 0 ? readForceCsv(dir + "/force.csv") : std::map<long, double>{};
+
+  std::vector<double> t_s, fy_s;
+  std::string force_rows = "step,t,Fy_snapshot,Fy_force_csv,relative_difference\n";
+  std::string wet_rows = "step,t,c_pressure,c_peak,jet_tip,c_wagner,c_pressure_over_Vt,root_z_over_Vt\n";
+  std::string jet_rows = "step,t,t_over_tsep,angle_left,angle_right\n";
+  std::vector<std::string> profiles;
+  SnapshotInfo info;
+  double fmax = 0, worst = 0, jet_sum = 0;
+  int jet_n = 0, compared = 0;
+  std::vector<std::pair<double, std::vector<double>>> wall_hist;  // (t, wedge wall rows) per snapshot
+  for (const auto &sn : snaps) {
+    ParticleStore s;
+    std::vector<double> lx, ly;
+    RunState st;
+    PetscCall(readSnapshot(comm, "mpswedge-post", sn.path, s, lx, ly, info, &st));
+    // The force as the solver computes it: F = -sum P ds n_y over the wedge's wall particles.
+    double fy = 0;
+    std::vector<double> wall, fluid;  // (x, y, p) rows
+    for (std::size_t i = 0; i < s.owned; ++i) {
+      if (s.isWall(i) && s.body[i] == static_cast<int>(Body::Wedge)) {
+        fy -= s.p[i] * s.ds[i] * s.ny[i];
+        wall.insert(wall.end(), {s.x[i], s.y[i], s.p[i]});
+      }
+      if (s.isFluid(i) && s.y[i] > info.water_depth - 2 * info.dp) fluid.insert(fluid.end(), {s.x[i], s.y[i], s.p[i]});
+    }
+    PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &fy, 1, MPI_DOUBLE, MPI_SUM, comm));
+    std::vector<double> walls, fluids;
+    PetscCall(gatherRows(comm, wall, walls));
+    PetscCall(gatherRows(comm, fluid, fluids));
+    if (rank != 0) continue;
+    const double t = st.t, V = info.velocity, b = info.deadrise * M_PI / 180, tb = std::tan(b);
+    const double xc = info.wedge_x, ykeel = info.water_depth - V * t, k = reference::wagnerK(info.deadrise);
+    t_s.push_back(t);
+    fy_s.push_back(fy);
+    fmax = std::max(fmax, std::fabs(fy));
+    const auto it = csv_force.find(st.step);
+    double rel = kNaN;
+    if (it != csv_force.end()) {
+      rel = std::fabs(fy - it->second) / std::max(std::fabs(it->second), 1e-300);
+      if (fy == it->second) rel = 0;
+      ++compared;
+    }
+    char buf[512];
+    std::snprintf(buf, sizeof(buf), "%ld,%.9g,%.17g,%.17g,%.3e\n", st.step, t, fy,
+                  it != csv_force.end() ? it->second : kNaN, rel);
+    force_rows += buf;
+    if (std::isfinite(rel) && std::fabs(fy) > 1e-9 * std::max(fmax, 1.0)) worst = std::max(worst, rel);
+    if (info.scene != "wedge" || t <= 0) continue;
+    // Wetted half-width: the outermost wall particle with a pressure above 5% of the peak
+    // (the jet beyond the spray root carries almost none), the peak itself, and the highest
+    // fluid contact with the side (the jet tip on the body). Means of both sides.
+    double pmax = 0;
+    for (std::size_t r = 0; r < walls.size(); r += 3) pmax = std::max(pmax, walls[r + 2]);
+    double c_p[2] = {0, 0}, c_peak[2] = {0, 0}, p_peak[2] = {-1, -1}, tip[2] = {0, 0};
+    for (std::size_t r = 0; r < walls.size(); r += 3) {
+      const int side = walls[r] > xc;
+      const double dist = std::fabs(walls[r] - xc);
+      if (dist > info.half_breadth) continue;
+      if (walls[r + 2] > 0.05 * pmax) c_p[side] = std::max(c_p[side], dist);
+      if (walls[r + 2] > p_peak[side]) p_peak[side] = walls[r + 2], c_peak[side] = dist;
+    }
+    std::vector<double> jx[2], jy[2];
+    for (std::size_t r = 0; r < fluids.size(); r += 3) {
+      const double x = fluids[r], y = fluids[r + 1], dist = std::fabs(x - xc);
+      const int side = x > xc;
+      const double gap = (y - ykeel - dist * tb) * std::cos(b);  // distance above the side line
+      if (dist <= info.half_breadth && gap > -0.5 * info.dp && gap < 1.5 * info.dp) tip[side] = std::max(tip[side], dist);
+      // The jet after separation: water above the knuckle, outside the breadth.
+      if (dist > info.half_breadth + info.dp && y > ykeel + info.wedge_height - 2 * info.dp) {
+        jx[side].push_back(x);
+        jy[side].push_back(y);
+      }
+    }
+    const double cpm = 0.5 * (c_p[0] + c_p[1]), cpk = 0.5 * (c_peak[0] + c_peak[1]);
+    std::snprintf(buf, sizeof(buf), "%ld,%.9g,%.6g,%.6g,%.6g,%.6g,%.5g,%.5g\n", st.step, t, cpm, cpk,
+                  0.5 * (tip[0] + tip[1]), k * V * t, cpm / (V * t), (ykeel + cpk * tb - info.water_depth) / (V * t));
+    wet_rows += buf;
+    if (t > info.t_sep) {
+      const double al = principalAngle(jx[0], jy[0]), ar = principalAngle(jx[1], jy[1]);
+      std::snprintf(buf, sizeof(buf), "%ld,%.9g,%.4g,%.4g,%.4g\n", st.step, t, t / info.t_sep, al, ar);
+      jet_rows += buf;
+      for (double a : {al, ar})
+        if (std::isfinite(a)) jet_sum += a, ++jet_n;
+    }
+    wall_hist.emplace_back(t, std::move(walls));
+  }
+  result.snapshots = static_cast<int>(snaps.size());
+  if (rank == 0 && info.scene == "wedge" && !wall_hist.empty()) {
+    // Pressure along the sides against MLM, at the snapshots nearest the wanted times.
+    std::vector<double> want = opt.pressure_times;
+    if (want.empty()) want = {0.3 * info.t_sep, 0.6 * info.t_sep, 0.9 * info.t_sep};
+    const double V = info.velocity, k = reference::wagnerK(info.deadrise), xc = info.wedge_x;
+    for (double tw : want) {
+      std::size_t best = 0;
+      for (std::size_t j = 0; j < wall_hist.size(); ++j)
+        if (std::fabs(wall_hist[j].first - tw) < std::fabs(wall_hist[best].first - tw)) best = j;
+      const double t = wall_hist[best].first;
+      const auto &walls = wall_hist[best].second;
+      if (t <= 0) continue;
+      char name[512];
+      std::snprintf(name, sizeof(name), "%s/pressure_t%.4f.csv", out.c_str(), t);
+      if (std::find(profiles.begin(), profiles.end(), std::string(name)) != profiles.end()) continue;
+      std::string rows = "side,x_from_keel,s_over_c_wagner,p,p_over_rhoV2,mlm_p_over_rhoV2\n";
+      for (std::size_t r = 0; r < walls.size(); r += 3) {
+        const double dist = std::fabs(walls[r] - xc), s_c = dist / (k * V * t);
+        if (dist > info.half_breadth) continue;
+        char row[256];
+        std::snprintf(row, sizeof(row), "%s,%.6g,%.6g,%.6g,%.6g,%.6g\n", walls[r] > xc ? "right" : "left", dist, s_c,
+                      walls[r + 2], walls[r + 2] / (info.rho * V * V), reference::mlmPressure(info.deadrise, s_c));
+        rows += row;
+      }
+      std::ofstream(name) << rows;
+      profiles.push_back(name);
+    }
+  }
+  if (rank == 0) {
+    std::ofstream(out + "/force_from_snapshots.csv") << force_rows;
+    if (info.scene == "wedge") {
+      std::ofstream(out + "/wetted_width.csv") << wet_rows;
+      std::ofstream(out + "/jet_angle.csv") << jet_rows;
+    }
+    result.max_force_difference = compared ? worst : kNaN;
+    const ForceFit fit = fitForce(t_s, fy_s, info.rho, info.velocity, opt.window_start * info.t_sep,
+                                  opt.window_end * info.t_sep);
+    result.raw = fit.raw;
+    result.coefficient = fit.coefficient;
+    result.jet_angle = jet_n ? jet_sum / jet_n : kNaN;
+  }
+  double vals[4] = {result.max_force_difference, result.raw, result.coefficient, result.jet_angle};
+  PetscCallMPI(MPI_Bcast(vals, 4, MPI_DOUBLE, 0, comm));
+  result.max_force_difference = vals[0];
+  result.raw = vals[1];
+  result.coefficient = vals[2];
+  result.jet_angle = vals[3];
+  PetscCall(PetscPrintf(comm, "mpswedge-post: %d snapshots of case %s in %s\n", result.snapshots, info.case_name.c_str(),
+                        dir.c_str()));
+  PetscCall(PetscPrintf(comm, "  force from the snapshots vs force.csv: max relative difference %.3e (%s)\n",
+                        result.max_force_difference, compared ? "force.csv found" : "no force.csv"));
+  if (info.scene == "wedge") {
+    PetscCall(PetscPrintf(comm,
+                          "  force coefficient from the snapshots over [%.2f, %.2f] t_sep: raw %.4f, fitted %.4f "
+                          "(MLM %.4f, exact %.4f, paper MPS %.2f)\n",
+                          opt.window_start, opt.window_end, result.raw, result.coefficient,
+                          reference::mlm(info.deadrise), reference::exactSimilarity(info.deadrise),
+                          reference::paperMps(info.deadrise)));
+    PetscCall(PetscPrintf(comm,
+                          "  wetted half-width / (V t): Wagner k = %.3f; spray root z / (V t): Wagner %.3f, exact %.3f"
+                          " (per snapshot in post/wetted_width.csv)\n",
+                          reference::wagnerK(info.deadrise), M_PI / 2 - 1, reference::exactSprayRoot(info.deadrise)));
+    PetscCall(PetscPrintf(comm, "  jet angle after separation: %.1f deg from horizontal (post/jet_angle.csv)\n",
+                          result.jet_angle));
+    for (const auto &f : profiles) PetscCall(PetscPrintf(comm, "  pressure along the sides vs MLM: %s\n", f.c_str()));
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+}  // namespace mpswedge
