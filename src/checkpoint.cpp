@@ -96,11 +96,11 @@ PetscErrorCode Simulation::restartFrom() {
   PetscCallMPI(MPI_Comm_size(comm_, &size));
   PetscCallMPI(MPI_Comm_rank(comm_, &rank));
   PetscCall(readSnapshot(comm_, "-restart", p_.restart, s_, s_.lx, s_.ly, info, &st));
+  PetscCall(checkRestartCompatible(comm_, p_.restart, info, p_));
   PetscCheck(info.particles == summary_.particles, comm_, PETSC_ERR_USER_INPUT,
              "-restart %s: the snapshot holds %ld particles, this case builds %ld; give the case and options "
              "of the run that wrote it",
              p_.restart.c_str(), info.particles, summary_.particles);
-  PetscCall(checkRestartCompatible(comm_, p_.restart, info, p_));
   PetscCheck(st.step <= nsteps_, comm_, PETSC_ERR_USER_INPUT,
              "-restart %s: the snapshot is at step %ld (t = %g s), past -t_end %g s", p_.restart.c_str(), st.step,
              st.t, p_.t_end);

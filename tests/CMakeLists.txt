@@ -2,7 +2,7 @@ find_path(CATCH2_INCLUDE_DIR catch2/catch.hpp REQUIRED)
 
 add_executable(mpswedge_tests
   main.cpp test_kernel.cpp test_operators.cpp test_surface.cpp test_reference.cpp
-  test_scene.cpp test_ppe.cpp test_runs.cpp test_decomposition.cpp)
+  test_scene.cpp test_ppe.cpp test_runs.cpp test_decomposition.cpp test_snapshot.cpp)
 target_include_directories(mpswedge_tests PRIVATE ${CATCH2_INCLUDE_DIR})
 target_link_libraries(mpswedge_tests PRIVATE mpswedge_lib)
 
@@ -26,6 +26,7 @@ set_tests_properties(wedge45 hydrostatic PROPERTIES TIMEOUT 1200)
 # The decomposition against one rank, at 1, 2 and 3 ranks (3 oversubscribes 2 cores).
 foreach(n 1 2 3)
   mpswedge_catch_test(decomposition_${n}ranks "[decomposition]" ${n})
+  mpswedge_catch_test(snapshot_${n}ranks "[snapshot]" ${n})
 endforeach()
 
 # One answer at any rank count: wedge45 at dp 0.02 for 100 steps on 1, 2 and 3 ranks, with a
@@ -54,3 +55,37 @@ mpswedge_bad_input(wedge_off_water "-wedge_x 2.9 .*must lie over the water, allo
 mpswedge_bad_input(dt_unstable "-dt 0.01: unstable; allowed 0 < dt <= " -case wedge45 -dp 0.02 -dt 0.01 ${OUT})
 mpswedge_bad_input(both_sizes "give exactly one of them" -case wedge45 -wedge_breadth 0.5 -wedge_height 0.2 ${OUT})
 mpswedge_bad_input(bad_placement "placement" -case wedge45 -placement staircase ${OUT})
+
+# Snapshots, restart and the post-processor, on one 2-rank run (the fixture).
+set(SNAP_DIR ${CMAKE_CURRENT_BINARY_DIR}/snapshot_checks)
+function(mpswedge_snapshot_check mode)
+  add_test(NAME snapshot_${mode}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/snapshot_checks.sh ${mode} ${SNAP_DIR} ${MPIEXEC_EXECUTABLE}
+                   $<TARGET_FILE:mpswedge> $<TARGET_FILE:mpswedge-post> ${CMAKE_SOURCE_DIR})
+  set_tests_properties(snapshot_${mode} PROPERTIES ENVIRONMENT "${MPIEXEC_ENV}" PROCESSORS 2 TIMEOUT 600)
+  if(mode STREQUAL "run")
+    set_tests_properties(snapshot_${mode} PROPERTIES FIXTURES_SETUP snapshot_run)
+  elseif(mode STREQUAL "bad_files")
+    set_tests_properties(snapshot_${mode} PROPERTIES FIXTURES_REQUIRED snapshot_run FIXTURES_SETUP bad_files)
+  else()
+    set_tests_properties(snapshot_${mode} PROPERTIES FIXTURES_REQUIRED snapshot_run)
+  endif()
+endfunction()
+foreach(mode run restart_same restart_other post xdmf bad_files)
+  mpswedge_snapshot_check(${mode})
+endforeach()
+# A damaged or foreign file stops -restart and mpswedge-post with a clear message.
+function(mpswedge_bad_file name pattern)
+  add_test(NAME bad_file_${name}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.sh "${pattern}" ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 1 ${ARGN})
+  set_tests_properties(bad_file_${name} PROPERTIES ENVIRONMENT "${MPIEXEC_ENV}" FIXTURES_REQUIRED bad_files)
+endfunction()
+set(RESTART $<TARGET_FILE:mpswedge> -case wedge45 -dp 0.02 -output_dir ${SNAP_DIR}/bad -restart)
+mpswedge_bad_file(restart_truncated "-restart .*truncated.h5: .*(truncated|damaged)" ${RESTART} ${SNAP_DIR}/truncated.h5)
+mpswedge_bad_file(restart_text "-restart .*text.h5: not an HDF5 file" ${RESTART} ${SNAP_DIR}/text.h5)
+mpswedge_bad_file(restart_foreign "-restart .*foreign.h5: an HDF5 file, but not an mpswedge snapshot" ${RESTART} ${SNAP_DIR}/foreign.h5)
+mpswedge_bad_file(restart_missing "-restart .*nosuch.h5: cannot open the file" ${RESTART} ${SNAP_DIR}/nosuch.h5)
+mpswedge_bad_file(restart_other_case "-restart .*: the snapshot has -dp 0.02, this run -dp 0.04" $<TARGET_FILE:mpswedge> -case wedge45 -dp 0.04 -output_dir ${SNAP_DIR}/bad -restart ${SNAP_DIR}/full/snapshots/snap_000050.h5)
+mpswedge_bad_file(post_truncated "mpswedge-post .*truncated.h5: .*(truncated|damaged)" $<TARGET_FILE:mpswedge-post> ${SNAP_DIR}/truncated.h5)
+mpswedge_bad_file(post_foreign "mpswedge-post .*foreign.h5: an HDF5 file, but not an mpswedge snapshot" $<TARGET_FILE:mpswedge-post> ${SNAP_DIR}/foreign.h5)
+mpswedge_bad_file(post_no_snapshots "mpswedge-post .*: no snapshots in" $<TARGET_FILE:mpswedge-post> ${CMAKE_CURRENT_BINARY_DIR})

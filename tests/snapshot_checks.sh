@@ -1,0 +1,52 @@
+#!/bin/bash
+# Snapshot, restart and post-processing checks on one 2-rank run of wedge45 at dp 0.02.
+# Usage: snapshot_checks.sh MODE DIR MPIEXEC MPSWEDGE MPSWEDGE_POST SOURCE_DIR
+#   run            the 2-rank run with snapshots every 25 steps (the fixture)
+#   restart_same   restart at step 50 on 2 ranks: force.csv identical, byte for byte
+#   restart_other  restart at step 50 on 1 and on 3 ranks: Fy within 1e-6 relative
+#   post           mpswedge-post reproduces force.csv within 1e-10 relative
+#   xdmf           the XDMF parses and every dataset it names exists with its shape
+#   bad_files      prepares a truncated, a text and a foreign HDF5 file for the bad-input tests
+set -euo pipefail
+mode=$1 dir=$2 mpiexec=$3 exe=$4 post=$5 src=$6
+opts=(-case wedge45 -dp 0.02 -dt 0.0008 -t_end 0.08 -ppe_ksp_rtol 1e-12 -progress_interval 1000)
+run() { "$mpiexec" --oversubscribe "$@"; }
+compare() {  # compare.sh A B TOL: Fy (column 3) row by row
+  awk -F, -v tol="$3" 'FNR == 1 { next } NR == FNR { a[FNR] = $3; next }
+    { d = $3 - a[FNR]; d = d < 0 ? -d : d; r = a[FNR] < 0 ? -a[FNR] : a[FNR]; if (r < 1e-9) r = 1e-9;
+      if (d / r > w) w = d / r; n++ }
+    END { printf "%d rows, max relative difference of Fy %.3e (tolerance %g)\n", n, w, tol; exit !(n == 100 && w <= tol) }' "$1" "$2"
+}
+case $mode in
+  run)
+    rm -rf "$dir" && mkdir -p "$dir"
+    run -n 2 "$exe" "${opts[@]}" -output_interval_steps 25 -output_dir "$dir/full" > "$dir/full.log"
+    ls "$dir/full/snapshots"
+    ;;
+  restart_same)
+    run -n 2 "$exe" "${opts[@]}" -restart "$dir/full/snapshots/snap_000050.h5" -output_dir "$dir/r2" > "$dir/r2.log"
+    grep "restart from" "$dir/r2.log"
+    cmp "$dir/full/force.csv" "$dir/r2/force.csv" && echo "restart on 2 ranks: force.csv identical to the uninterrupted run"
+    ;;
+  restart_other)
+    for n in 1 3; do
+      run -n $n "$exe" "${opts[@]}" -restart "$dir/full/snapshots/snap_000050.h5" -output_dir "$dir/r$n" > "$dir/r$n.log"
+      grep "restart from" "$dir/r$n.log"
+      echo -n "restart on $n ranks: " && compare "$dir/full/force.csv" "$dir/r$n/force.csv" 1e-6
+    done
+    ;;
+  post)
+    run -n 2 "$post" "$dir/full" | tee "$dir/post.log"
+    awk '/max relative difference/ { found = 1; v = $(NF - 3) + 0; exit !(v <= 1e-10) } END { exit !found }' "$dir/post.log"
+    for f in force_from_snapshots.csv wetted_width.csv; do [ -s "$dir/full/post/$f" ]; done
+    ;;
+  xdmf)
+    /usr/bin/python3 "$src/tests/check_xdmf.py" "$dir/full/particles.xmf" 5
+    ;;
+  bad_files)
+    head -c 3000 "$dir/full/snapshots/snap_000050.h5" > "$dir/truncated.h5"
+    echo "not hdf5" > "$dir/text.h5"
+    /usr/bin/python3 -c "import h5py, sys; h5py.File(sys.argv[1], 'w').create_dataset('x', data=[1.0, 2.0])" "$dir/foreign.h5"
+    ;;
+  *) echo "unknown mode $mode"; exit 2 ;;
+esac
