@@ -72,7 +72,9 @@ bool Simulation::snapshotDue() const {
 }
 
 PetscErrorCode Simulation::writeSnapshotNow() {
+  PetscLogDouble t0, t1;
   PetscFunctionBeginUser;
+  PetscCall(PetscTime(&t0));
   const std::string dir = p_.output_dir + "/snapshots";
   PetscCall(makeOutputDir(comm_, dir));
   char name[64];
@@ -81,6 +83,8 @@ PetscErrorCode Simulation::writeSnapshotNow() {
   series_.push_back({std::string("snapshots/") + name, t_, (long)step_});
   PetscCall(writeXdmf(comm_, p_.output_dir + "/particles.xmf", summary_.particles, series_));
   last_snapshot_step_ = step_;
+  PetscCall(PetscTime(&t1));
+  last_snapshot_seconds_ = t1 - t0;
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 

@@ -164,6 +164,7 @@ PetscErrorCode processOptions(MPI_Comm comm, Params &p) {
   PetscCall(PetscOptionsReal("-output_interval", "HDF5 snapshot every this many seconds of physical time, >= 0; 0: none", "", p.output_interval, &p.output_interval, NULL));
   PetscCall(PetscOptionsInt("-output_interval_steps", "HDF5 snapshot every this many steps, >= 0; 0: none", "", p.output_interval_steps, &p.output_interval_steps, NULL));
   PetscCall(PetscOptionsString("-restart", "resume from this HDF5 snapshot (any rank count)", "", restart, restart, sizeof(restart), NULL));
+  PetscCall(PetscOptionsReal("-wall_time_limit", "stop with an HDF5 checkpoint before this wall time (s), >= 0; 0: none", "", p.wall_time_limit, &p.wall_time_limit, NULL));
   PetscCall(PetscOptionsBool("-particles_csv", "write the final state of every particle to particles.csv", "", p.particles_csv, &p.particles_csv, NULL));
   PetscOptionsEnd();
   if (help) PetscFunctionReturn(PETSC_SUCCESS);
@@ -219,6 +220,8 @@ PetscErrorCode processOptions(MPI_Comm comm, Params &p) {
   PetscCheck(p.output_interval_steps >= 0, comm, PETSC_ERR_USER_INPUT,
              "-output_interval_steps %d: must be >= 0 (0: no snapshots)", (int)p.output_interval_steps);
   p.restart = restart;
+  PetscCheck(p.wall_time_limit >= 0, comm, PETSC_ERR_USER_INPUT, "-wall_time_limit %g: must be >= 0 (s; 0: none)",
+             p.wall_time_limit);
   PetscCheck(p.progress_interval >= 0, comm, PETSC_ERR_USER_INPUT, "-progress_interval %d: must be >= 0",
              (int)p.progress_interval);
 

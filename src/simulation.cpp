@@ -271,6 +271,8 @@ PetscErrorCode Simulation::run() {
   PetscCall(setup());
   if (help_only_) PetscFunctionReturn(PETSC_SUCCESS);
   const PetscInt every = p_.progress_interval > 0 ? p_.progress_interval : std::max<PetscInt>(1, nsteps_ / 20);
+  PetscLogDouble loop_start;
+  PetscCall(PetscTime(&loop_start));
   while (step_ < nsteps_) {
     PetscCall(step());
     if (snapshotDue()) {
@@ -285,8 +287,34 @@ PetscErrorCode Simulation::run() {
       PetscCall(PetscTime(&now));
       PetscCall(progress(now - wall_start_));
     }
+    bool stop = false;
+    PetscCall(wallTimeLimitReached(loop_start, stop));
+    if (stop) {
+      PetscCall(writeSnapshotNow());
+      stopped_early_ = true;
+      PetscCall(PetscPrintf(comm_,
+                            "mpswedge: -wall_time_limit %g s reached: stopped at step %d (t = %g s); resume with\n"
+                            "  -restart %s/%s\n",
+                            p_.wall_time_limit, (int)step_, t_, p_.output_dir.c_str(), series_.back().file.c_str()));
+      break;
+    }
   }
   PetscCall(finish());
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+// Stops when the next steps and a checkpoint might not fit in the wall time left (rank 0's
+// clock decides for all).
+PetscErrorCode Simulation::wallTimeLimitReached(double loop_start, bool &stop) {
+  PetscLogDouble now;
+  PetscFunctionBeginUser;
+  stop = false;
+  if (p_.wall_time_limit <= 0 || step_ >= nsteps_) PetscFunctionReturn(PETSC_SUCCESS);
+  PetscCall(PetscTime(&now));
+  const double per_step = (now - loop_start) / std::max<PetscInt>(1, step_ - first_step_);
+  int s = (now - wall_start_) + 3 * per_step + 2 * last_snapshot_seconds_ + 5 > p_.wall_time_limit;
+  PetscCallMPI(MPI_Bcast(&s, 1, MPI_INT, 0, comm_));
+  stop = s;
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -391,6 +419,8 @@ PetscErrorCode Simulation::writeSummary() {
   j.add("dt", p_.dt);
   j.add("gravity", p_.gravity);
   j.add("wall_seconds", summary_.wall_seconds);
+  j.add("completed", std::string(stopped_early_ ? "no: stopped at -wall_time_limit" : "yes"));
+  if (!series_.empty()) j.add("last_snapshot", p_.output_dir + "/" + series_.back().file);
   j.add("particles_end", summary_.particles_end);
   j.add("particle_ids", std::string(summary_.ids.ok() ? "identical to the start" : "CHANGED"));
   j.add("particle_ids_missing", summary_.ids.missing);

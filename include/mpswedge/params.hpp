@@ -61,6 +61,8 @@ struct Params {
   double output_interval = 0;
   PetscInt output_interval_steps = 0;
   std::string restart;  // snapshot to resume from; empty: start at t = 0
+  // Batch jobs: stop with a checkpoint before this many seconds of wall time; 0: no limit.
+  double wall_time_limit = 0;
 
   // Derived by processOptions.
   double tanb() const;

@@ -88,6 +88,9 @@ class Simulation {
   bool solved_once_ = false;
   std::vector<SnapshotEntry> series_;
   PetscInt last_snapshot_step_ = -1;
+  double last_snapshot_seconds_ = 0;  // wall time of the latest snapshot write
+  bool stopped_early_ = false;        // at -wall_time_limit, with a checkpoint
+  PetscErrorCode wallTimeLimitReached(double loop_start, bool &stop);
   double t_ = 0, wall_start_ = 0;
   long ppe_its_total_ = 0;
   std::vector<double> t_hist_, f_hist_, fx_hist_, pb_hist_, front_hist_, its_hist_;
