@@ -20,7 +20,7 @@ compare() {  # compare.sh A B TOL: Fy (column 3) row by row
 case $mode in
   run)
     rm -rf "$dir" && mkdir -p "$dir"
-    run -n 2 "$exe" "${opts[@]}" -output_interval_steps 25 -output_dir "$dir/full" > "$dir/full.log"
+    run -n 2 "$exe" "${opts[@]}" -output_interval 0 -output_interval_steps 25 -output_dir "$dir/full" > "$dir/full.log"
     ls "$dir/full/snapshots"
     ;;
   restart_same)

@@ -48,7 +48,8 @@ def run(args, ranks, tag):
     if ranks > os.cpu_count():
         cmd.append("--oversubscribe")
     cmd += [args.exe, "-case", args.case, "-dp", str(args.dp),
-            "-output_dir", out, "-log_view", ":" + log, "-progress_interval", "100000"]
+            "-output_dir", out, "-log_view", ":" + log, "-progress_interval", "100000",
+            "-output_interval", "0", "-output_interval_steps", "0"]  # the solver alone; snapshots cost apart
     if not args.full:
         dt = args.dt
         cmd += ["-t_end", repr(args.steps * dt), "-dt", repr(dt)]

@@ -22,7 +22,7 @@ def census(args, n):
     cmd = ["mpirun", "--oversubscribe", "--mca", "mpi_yield_when_idle", "1", "-n", str(n),
            args.exe, "-case", args.case, "-dp", str(args.dp),
            "-t_end", repr(args.steps * args.dt), "-dt", repr(args.dt), "-output_dir", out,
-           "-progress_interval", "100000"]
+           "-progress_interval", "100000", "-output_interval", "0"]
     env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
     r = subprocess.run(cmd, env=env, capture_output=True, text=True)
     if r.returncode:
