@@ -12,7 +12,7 @@ PetscErrorCode computeLoads(MPI_Comm comm, const ParticleStore &s, double tank_l
   // row sits dp/2 below the bottom and the first fluid row dp/2 above it: their mean is the
   // pressure on the bottom itself.
   double sums[5] = {0, 0, 0, 0, 0};
-  double extremes[2] = {-std::numeric_limits<double>::max(), -std::numeric_limits<double>::max()};
+  double extremes[3] = {-std::numeric_limits<double>::max(), -std::numeric_limits<double>::max(), 0.0};
   for (std::size_t i = 0; i < s.owned; ++i) {
     if (s.isWall(i) && s.body[i] == static_cast<int>(Body::Wedge)) sums[0] -= s.p[i] * s.ds[i] * s.ny[i];
     const bool middle = std::fabs(s.x[i] - 0.5 * tank_length) < 0.25 * tank_length;
@@ -27,15 +27,17 @@ PetscErrorCode computeLoads(MPI_Comm comm, const ParticleStore &s, double tank_l
     if (s.isFluid(i)) {
       extremes[0] = std::max(extremes[0], s.x[i]);
       extremes[1] = std::max(extremes[1], -s.y[i]);
+      extremes[2] = std::max(extremes[2], std::hypot(s.u[i], s.v[i]));
     }
   }
   PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, sums, 5, MPI_DOUBLE, MPI_SUM, comm));
-  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, extremes, 2, MPI_DOUBLE, MPI_MAX, comm));
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, extremes, 3, MPI_DOUBLE, MPI_MAX, comm));
   loads.fy = sums[0];
   const double p_wall = sums[2] > 0 ? sums[1] / sums[2] : 0, p_fluid = sums[4] > 0 ? sums[3] / sums[4] : 0;
   loads.p_bottom = sums[4] > 0 ? 0.5 * (p_wall + p_fluid) : p_wall;
   loads.front = extremes[0];
   loads.fluid_ymin = -extremes[1];
+  loads.speed_max = extremes[2];
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 

@@ -4,6 +4,9 @@
 #include "mpswedge/params.hpp"
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <map>
 #include <set>
@@ -104,6 +107,14 @@ double Params::tSeparation() const {
   return wedgeHalfBreadth() / (k * velocity);
 }
 
+namespace {
+bool parseNumber(const char *text, double &v) {
+  char *end = nullptr;
+  v = std::strtod(text, &end);
+  return end != text && *end == 0 && std::isfinite(v);
+}
+}  // namespace
+
 PetscErrorCode processOptions(MPI_Comm comm, Params &p) {
   PetscBool help = PETSC_FALSE;
   PetscFunctionBeginUser;
@@ -121,6 +132,7 @@ PetscErrorCode processOptions(MPI_Comm comm, Params &p) {
   PetscEnum scene = static_cast<PetscEnum>(p.scene), placement = static_cast<PetscEnum>(p.placement);
   char outdir[PETSC_MAX_PATH_LEN] = "";
   char restart[PETSC_MAX_PATH_LEN] = "";
+  char dt_text[64], t_end_text[64];
   char case_name[PETSC_MAX_PATH_LEN] = "";
 
   PetscOptionsBegin(comm, NULL, "mpswedge: MPS water entry of 2D wedges", "mpswedge");
@@ -133,8 +145,13 @@ PetscErrorCode processOptions(MPI_Comm comm, Params &p) {
   PetscCall(PetscOptionsReal("-water_length", "water block length from the left wall (m); 0: whole tank", "", p.water_length, &p.water_length, NULL));
   PetscCall(PetscOptionsInt("-dummy_layers", "layers of dummy particles behind each wall, >= 2", "", p.dummy_layers, &p.dummy_layers, NULL));
   PetscCall(PetscOptionsReal("-dp", "particle spacing l0 (m), > 0", "", p.dp, &p.dp, NULL));
-  PetscCall(PetscOptionsReal("-dt", "time step (s), 0 < dt <= stability bound", "", p.dt, &p.dt, NULL));
-  PetscCall(PetscOptionsReal("-t_end", "physical time to simulate (s), > 0", "", p.t_end, &p.t_end, NULL));
+  {
+    // Numbers or "auto": read as strings, checked below.
+    std::snprintf(dt_text, sizeof(dt_text), "%g", p.dt);
+    std::snprintf(t_end_text, sizeof(t_end_text), "%g", p.t_end);
+    PetscCall(PetscOptionsString("-dt", "time step (s), 0 < dt <= stability bound; auto: 0.8 of the bound", "", dt_text, dt_text, sizeof(dt_text), NULL));
+    PetscCall(PetscOptionsString("-t_end", "physical time to simulate (s), > 0; auto (wedges): 1.2 t_sep", "", t_end_text, t_end_text, sizeof(t_end_text), NULL));
+  }
   PetscCall(PetscOptionsReal("-re_density", "kernel radius for number density and gradient (units of dp), in [1.5, 4]", "", p.re_density, &p.re_density, NULL));
   PetscCall(PetscOptionsReal("-re_laplacian", "kernel radius for the Laplacian (units of dp), in [re_density, 6]", "", p.re_laplacian, &p.re_laplacian, NULL));
   PetscCall(PetscOptionsReal("-rho", "water density (kg/m^3), > 0", "", p.rho, &p.rho, NULL));
@@ -175,6 +192,16 @@ PetscErrorCode processOptions(MPI_Comm comm, Params &p) {
   p.pressure_gradient = static_cast<GradientForm>(gradient);
   p.output_dir = outdir[0] ? outdir : "out/" + p.case_name;
   if (p.water_length <= 0) p.water_length = p.tank_length;
+
+  p.dt_auto = std::strcmp(dt_text, "auto") == 0;
+  p.t_end_auto = std::strcmp(t_end_text, "auto") == 0;
+  PetscCheck(p.dt_auto || parseNumber(dt_text, p.dt), comm, PETSC_ERR_USER_INPUT,
+             "-dt %s: must be a time step in seconds or auto", dt_text);
+  PetscCheck(p.t_end_auto || parseNumber(t_end_text, p.t_end), comm, PETSC_ERR_USER_INPUT,
+             "-t_end %s: must be a time in seconds or auto", t_end_text);
+  PetscCheck(!p.t_end_auto || p.scene == SceneType::Wedge, comm, PETSC_ERR_USER_INPUT,
+             "-t_end auto: only for wedge scenes (1.2 t_sep); give a time in seconds");
+  if (p.t_end_auto) p.t_end = 1;  // set once the wedge is known, below
 
   // Ranges: every message names the option and what is allowed.
   PetscCheck(p.dp > 0, comm, PETSC_ERR_USER_INPUT, "-dp %g: the particle spacing must be > 0", p.dp);
@@ -241,6 +268,7 @@ PetscErrorCode processOptions(MPI_Comm comm, Params &p) {
                p.wedge_x, half, half, p.water_length - half);
     PetscCheck(half >= 3 * p.dp, comm, PETSC_ERR_USER_INPUT,
                "-dp %g: too coarse for a wedge of half-breadth %g m; allowed dp <= %g", p.dp, half, half / 3);
+    if (p.t_end_auto) p.t_end = 1.2 * p.tSeparation();
     const double keel_travel = p.velocity * p.t_end;
     PetscCheck(keel_travel < p.water_depth - 3 * p.dp, comm, PETSC_ERR_USER_INPUT,
                "-t_end %g: the keel would hit the tank bottom; allowed t_end < %g s", p.t_end,
@@ -250,6 +278,11 @@ PetscErrorCode processOptions(MPI_Comm comm, Params &p) {
   const double dt_max_cfl = p.cfl_max * p.dp / std::max(u_ref, 1e-12);
   const double dt_max_visc = p.nu > 0 ? 0.2 * p.dp * p.dp / p.nu : dt_max_cfl;
   const double dt_max = std::min(dt_max_cfl, dt_max_visc);
+  if (p.dt_auto) {
+    // 0.8 of the bound, rounded down to two significant digits.
+    const double scale = std::pow(10.0, std::floor(std::log10(0.8 * dt_max)) - 1);
+    p.dt = std::floor(0.8 * dt_max / scale) * scale;
+  }
   PetscCheck(p.dt > 0 && p.dt <= dt_max, comm, PETSC_ERR_USER_INPUT,
              "-dt %g: unstable; allowed 0 < dt <= %g s (cfl_max %g * dp / u_ref, u_ref = %g m/s; "
              "viscous bound %g s)",

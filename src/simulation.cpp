@@ -234,6 +234,14 @@ PetscErrorCode Simulation::recordLoads(PetscInt iterations) {
              "step %d (t = %g s): a fluid particle left the tank through the bottom (y = %g m); the run is "
              "unstable, try a smaller -dt",
              (int)step_, t_, loads.fluid_ymin);
+  // The Courant number of the fastest fluid particle: past 1 a particle crosses a spacing in
+  // one step and the neighbour search no longer sees its collisions.
+  const double cfl = loads.speed_max * p_.dt / p_.dp;
+  summary_.cfl_max_observed = std::max(summary_.cfl_max_observed, cfl);
+  PetscCheck(cfl <= 1.0, comm_, PETSC_ERR_FP,
+             "step %d (t = %g s): Courant number %g (fluid speed %g m/s * dt / dp) exceeds 1; the run is unstable, "
+             "reduce -dt (allowed by -cfl_max at the start: see -help) or use -dt auto",
+             (int)step_, t_, cfl, loads.speed_max);
   double fy_exchange = std::numeric_limits<double>::quiet_NaN();
   // Momentum exchange is pairwise only for the sum form (Newton's third law holds per pair).
   if (exchangeForceWanted())
@@ -417,6 +425,9 @@ PetscErrorCode Simulation::writeSummary() {
   j.add("t_end", t_);
   j.add("dp", p_.dp);
   j.add("dt", p_.dt);
+  j.add("dt_source", std::string(p_.dt_auto ? "auto: 0.8 of the CFL and viscous bound" : "given"));
+  j.add("courant_max_observed", summary_.cfl_max_observed);
+  j.add("t_end_source", std::string(p_.t_end_auto ? "auto: 1.2 t_sep" : "given"));
   j.add("gravity", p_.gravity);
   j.add("wall_seconds", summary_.wall_seconds);
   j.add("completed", std::string(stopped_early_ ? "no: stopped at -wall_time_limit" : "yes"));

@@ -16,6 +16,7 @@ struct Loads {
   double p_bottom = 0;    // pressure on the tank bottom, middle half (see computeLoads)
   double front = 0;       // largest x of any fluid particle (surge front)
   double fluid_ymin = 0;  // lowest fluid particle (a leak through the bottom shows here)
+  double speed_max = 0;   // largest fluid speed (for the Courant number)
 };
 
 // F = -sum P ds n over the wedge's first-kind wall particles (n points into the water).

@@ -28,6 +28,7 @@ struct Params {
 
   // Discretisation.
   double dp = 0.005, dt = 0.0002, t_end = 0.15;
+  bool dt_auto = false, t_end_auto = false;  // -dt auto, -t_end auto: derived in processOptions
   double re_density = 2.1, re_laplacian = 4.0;  // in units of dp
 
   // Physics.

@@ -25,6 +25,7 @@ struct RunSummary {
   ForceFit fit_exchange;  // the same fit of the momentum-exchange force
   double bottom_pressure = 0;  // time mean over the last quarter of the run
   double front = 0;            // surge front at the end
+  double cfl_max_observed = 0;  // largest fluid Courant number of the run
   IdCheck ids;                 // the ids at the end against those at the start
   long particles_end = 0;
   // Decomposition, per rank: mean and max over ranks.
