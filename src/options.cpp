@@ -164,6 +164,7 @@ PetscErrorCode processOptions(MPI_Comm comm, Params &p) {
   PetscCall(PetscOptionsReal("-wedge_x", "keel x position (m); < 0: tank centre", "", p.wedge_x, &p.wedge_x, NULL));
   PetscCall(PetscOptionsEnum("-placement", "wedge particle placement", "", placements, placement, &placement, NULL));
   PetscCall(PetscOptionsReal("-ppe_gamma", "weight of the number-density source in the PPE, in [0, 1]", "", p.ppe_gamma, &p.ppe_gamma, NULL));
+  PetscCall(PetscOptionsReal("-ppe_pmat_radius", "build the PPE preconditioner from the Laplacian of this radius (units of dp), 0 or in [re_density, re_laplacian]; 0: from the operator", "", p.ppe_pmat_radius, &p.ppe_pmat_radius, NULL));
   PetscCall(PetscOptionsEnum("-wall_pressure", "wall-particle rows of the PPE: poisson (mixed source, as the fluid) or neumann (dP/dn = rho g.n)", "", wall_rows, wall_pressure, &wall_pressure, NULL));
   PetscCall(PetscOptionsEnum("-pressure_gradient", "pressure gradient: sum (P_j + P_i, paper eq. 4) or min (P_j - P_min)", "", gradients, gradient, &gradient, NULL));
   PetscCall(PetscOptionsReal("-surface_alpha", "surface threshold on |F| in units of |F|^0, in (0, 2]", "", p.surface_alpha, &p.surface_alpha, NULL));
@@ -240,6 +241,9 @@ PetscErrorCode processOptions(MPI_Comm comm, Params &p) {
   PetscCheck(p.window_start >= 0 && p.window_start < p.window_end && p.window_end <= 1.5, comm,
              PETSC_ERR_USER_INPUT, "-window_start %g, -window_end %g: need 0 <= start < end <= 1.5",
              p.window_start, p.window_end);
+  PetscCheck(p.ppe_pmat_radius == 0 || (p.ppe_pmat_radius >= p.re_density && p.ppe_pmat_radius <= p.re_laplacian), comm,
+             PETSC_ERR_USER_INPUT, "-ppe_pmat_radius %g: must be 0 or in [re_density = %g, re_laplacian = %g]",
+             p.ppe_pmat_radius, p.re_density, p.re_laplacian);
   PetscCheck(p.repartition_imbalance >= 1, comm, PETSC_ERR_USER_INPUT,
              "-repartition_imbalance %g: must be >= 1 (max over mean of owned particles)", p.repartition_imbalance);
   PetscCheck(p.output_interval >= 0, comm, PETSC_ERR_USER_INPUT, "-output_interval %g: must be >= 0 (s; 0: no snapshots)",

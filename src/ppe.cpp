@@ -10,6 +10,7 @@ namespace mpswedge {
 PressureSolver::~PressureSolver() {
   // Destructors cannot propagate PETSc errors; these calls only free memory.
   (void)MatDestroy(&A_);
+  (void)MatDestroy(&P_);
   (void)VecDestroy(&b_);
   (void)VecDestroy(&x_);
   (void)KSPDestroy(&ksp_);
@@ -84,28 +85,29 @@ PetscErrorCode PressureSolver::numberUnknowns(const ParticleStore &s, const Neig
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-PetscErrorCode PressureSolver::assemble(const ParticleStore &s, const NeighbourList &nb,
-                                        const LatticeConstants &c, const std::vector<double> &source,
-                                        const std::vector<PetscInt> &global_row) {
-  PetscFunctionBeginUser;
-  const double re2 = c.re_lap * c.re_lap, coef = 4.0 / (c.n0_lap * c.lambda);  // 2D/(n0 lambda)
-  std::vector<PetscInt> ia(1, 0), ja;
-  std::vector<PetscScalar> va;
-  ja.reserve(nb.pairs());
-  va.reserve(nb.pairs());
+// One CSR of the PPE rows: fluid (and Poisson wall) rows are the MPS Laplacian with radius
+// re_l and normalisation coef; Neumann wall rows always use re_n.
+void PressureSolver::buildRows(const ParticleStore &s, const NeighbourList &nb, const LatticeConstants &c,
+                               double re_l, double coef, const std::vector<double> *source,
+                               const std::vector<PetscInt> &global_row, Csr &m) const {
+  const double re2 = re_l * re_l;
+  m.ia.assign(1, 0);
+  m.ja.clear();
+  m.va.clear();
+  m.rhs.clear();
+  m.ja.reserve(nb.pairs());
+  m.va.reserve(nb.pairs());
   std::vector<std::pair<PetscInt, PetscScalar>> row;
-  std::vector<PetscScalar> rhs;
-  rhs.reserve(nlocal_);
   // Appends the diagonal, then the row in column order (MatCreateMPIAIJWithArrays wants sorted rows).
   auto finishRow = [&](PetscInt diag_col, double diag, double b) {
     row.emplace_back(diag_col, diag);
     std::sort(row.begin(), row.end());
     for (const auto &e : row) {
-      ja.push_back(e.first);
-      va.push_back(e.second);
+      m.ja.push_back(e.first);
+      m.va.push_back(e.second);
     }
-    ia.push_back(static_cast<PetscInt>(ja.size()));
-    rhs.push_back(b);
+    m.ia.push_back(static_cast<PetscInt>(m.ja.size()));
+    m.rhs.push_back(b);
   };
   for (std::size_t i = 0; i < s.owned; ++i) {
     if (global_row[i] < 0) continue;
@@ -115,14 +117,14 @@ PetscErrorCode PressureSolver::assemble(const ParticleStore &s, const NeighbourL
       // Neumann row (after Adami, Hu & Adams 2012, for a wall at constant velocity):
       // sum_f W (P_w - P_f) = rho sum_f W g.(r_w - r_f), with W at radius re_n, scaled like
       // the Laplacian rows. Surface fluid neighbours have P_f = 0.
-      const double re2n = c.re_n * c.re_n;
+      const double re2n = c.re_n * c.re_n, cn = 4.0 / (c.n0_lap * c.lambda);
       double b = 0;
       for (std::size_t k = nb.begin(i); k < nb.end(i); ++k) {
         const std::size_t j = nb.index[k];
         if (!s.isFluid(j)) continue;
         const double dx = s.x[j] - s.x[i], dy = s.y[j] - s.y[i], r2 = dx * dx + dy * dy;
         if (r2 >= re2n) continue;
-        const double a = coef * kernel(std::sqrt(r2), c.re_n);
+        const double a = cn * kernel(std::sqrt(r2), c.re_n);
         diag += a;
         if (global_row[j] >= 0) row.emplace_back(global_row[j], -a);
         b += a * rho_ * gravity_ * dy;  // g.(r_w - r_f) = -g (y_w - y_f) = g dy
@@ -135,24 +137,41 @@ PetscErrorCode PressureSolver::assemble(const ParticleStore &s, const NeighbourL
       if (!s.inPressureSystem(j)) continue;
       const double dx = s.x[j] - s.x[i], dy = s.y[j] - s.y[i], r2 = dx * dx + dy * dy;
       if (r2 >= re2) continue;
-      const double a = coef * kernel(std::sqrt(r2), c.re_lap);
-      diag += a;                                   // surface neighbours: P_j = 0 (Dirichlet)
+      const double a = coef * kernel(std::sqrt(r2), re_l);
+      diag += a;  // surface neighbours: P_j = 0 (Dirichlet)
       if (global_row[j] >= 0) row.emplace_back(global_row[j], -a);
     }
-    finishRow(global_row[i], diag, -source[i]);
+    finishRow(global_row[i], diag, source ? -(*source)[i] : 0.0);
   }
+}
+
+PetscErrorCode PressureSolver::assemble(const ParticleStore &s, const NeighbourList &nb,
+                                        const LatticeConstants &c, const std::vector<double> &source,
+                                        const std::vector<PetscInt> &global_row) {
+  PetscFunctionBeginUser;
+  Csr a;
+  buildRows(s, nb, c, c.re_lap, 4.0 / (c.n0_lap * c.lambda), &source, global_row, a);  // 2D/(n0 lambda)
   PetscCall(MatDestroy(&A_));
+  PetscCall(MatDestroy(&P_));
   PetscCall(VecDestroy(&b_));
   PetscCall(VecDestroy(&x_));
   // The sparsity changes every step; building from CSR gives exact preallocation at once.
-  PetscCall(MatCreateMPIAIJWithArrays(comm_, nlocal_, nlocal_, PETSC_DETERMINE, PETSC_DETERMINE, ia.data(),
-                                      ja.data(), va.data(), &A_));
+  PetscCall(MatCreateMPIAIJWithArrays(comm_, nlocal_, nlocal_, PETSC_DETERMINE, PETSC_DETERMINE, a.ia.data(),
+                                      a.ja.data(), a.va.data(), &A_));
   if (wall_rows_ == WallPressure::Poisson) PetscCall(MatSetOption(A_, MAT_SYMMETRIC, PETSC_TRUE));
+  if (pmat_.re_lap > 0) {
+    // The preconditioner is built from the Laplacian of a smaller radius: about a quarter of
+    // the entries at 2.1 l0, so a cheaper BoomerAMG set-up, for a few more iterations.
+    Csr pm;
+    buildRows(s, nb, c, pmat_.re_lap, 4.0 / (pmat_.n0_lap * pmat_.lambda), nullptr, global_row, pm);
+    PetscCall(MatCreateMPIAIJWithArrays(comm_, nlocal_, nlocal_, PETSC_DETERMINE, PETSC_DETERMINE, pm.ia.data(),
+                                        pm.ja.data(), pm.va.data(), &P_));
+  }
   PetscCall(MatCreateVecs(A_, &x_, &b_));
   {
     PetscScalar *bb;
     PetscCall(VecGetArray(b_, &bb));
-    std::copy(rhs.begin(), rhs.end(), bb);
+    std::copy(a.rhs.begin(), a.rhs.end(), bb);
     PetscCall(VecRestoreArray(b_, &bb));
   }
   {
@@ -167,7 +186,7 @@ PetscErrorCode PressureSolver::assemble(const ParticleStore &s, const NeighbourL
   // The number of unknowns changes as the free surface moves: drop the old operators and
   // preconditioner data (KSPReset keeps the KSP and PC types and their options).
   PetscCall(KSPReset(ksp_));
-  PetscCall(KSPSetOperators(ksp_, A_, A_));
+  PetscCall(KSPSetOperators(ksp_, A_, P_ ? P_ : A_));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 

@@ -64,6 +64,8 @@ PetscErrorCode Simulation::setup() {
   PetscCallMPI(MPI_Comm_size(comm_, &size));
 
   c_ = latticeConstants(p_.dp, p_.re_density, p_.re_laplacian);
+  if (p_.ppe_pmat_radius > 0 && p_.ppe_pmat_radius != p_.re_laplacian)
+    ppe_.setPreconditionerRadius(p_.dp, p_.re_density, p_.ppe_pmat_radius);
   // Every rank builds the whole scene (ids 0..N-1) and lays the cell grid over it; then it
   // keeps the particles of its cells, or takes its block of a snapshot's.
   buildScene(p_, s_);

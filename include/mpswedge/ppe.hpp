@@ -49,12 +49,26 @@ class PressureSolver {
   // surface and dummy particles). Ghost entries of s.p must be refreshed by the caller.
   PetscErrorCode solve(ParticleStore &s, PressureSolveStats &stats);
 
+  // Builds the preconditioner from the Laplacian of radius re_p_factor (units of l0) instead
+  // of the operator itself; 0: from the operator.
+  void setPreconditionerRadius(double l0, double re_n_factor, double re_p_factor) {
+    pmat_ = re_p_factor > 0 ? latticeConstants(l0, re_n_factor, re_p_factor) : LatticeConstants{};
+  }
+
   KSP ksp() const { return ksp_; }
 
  private:
   MPI_Comm comm_ = MPI_COMM_NULL;
   KSP ksp_ = nullptr;
-  Mat A_ = nullptr;
+  struct Csr {
+    std::vector<PetscInt> ia, ja;
+    std::vector<PetscScalar> va, rhs;
+  };
+  void buildRows(const ParticleStore &s, const NeighbourList &nb, const LatticeConstants &c, double re_l,
+                 double coef, const std::vector<double> *source, const std::vector<PetscInt> &global_row,
+                 Csr &m) const;
+  Mat A_ = nullptr, P_ = nullptr;  // P_: the preconditioner's matrix when it is not A_
+  LatticeConstants pmat_;          // its radius and constants (re_lap 0: none)
   Vec b_ = nullptr, x_ = nullptr;
   PetscInt first_row_ = 0;
   std::vector<PetscInt> row_;  // global row of each owned particle in the last assembly, -1: none
