@@ -152,6 +152,7 @@ PetscErrorCode processOptions(MPI_Comm comm, Params &p) {
     PetscCall(PetscOptionsString("-dt", "time step (s), 0 < dt <= stability bound; auto: 0.8 of the bound", "", dt_text, dt_text, sizeof(dt_text), NULL));
     PetscCall(PetscOptionsString("-t_end", "physical time to simulate (s), > 0; auto (wedges): 1.2 t_sep", "", t_end_text, t_end_text, sizeof(t_end_text), NULL));
   }
+  PetscCall(PetscOptionsReal("-initial_jitter", "random displacement of the water particles at t = 0 (units of dp), in [0, 0.25]", "", p.initial_jitter, &p.initial_jitter, NULL));
   PetscCall(PetscOptionsReal("-re_density", "kernel radius for number density and gradient (units of dp), in [1.5, 4]", "", p.re_density, &p.re_density, NULL));
   PetscCall(PetscOptionsReal("-re_laplacian", "kernel radius for the Laplacian (units of dp), in [re_density, 6]", "", p.re_laplacian, &p.re_laplacian, NULL));
   PetscCall(PetscOptionsReal("-rho", "water density (kg/m^3), > 0", "", p.rho, &p.rho, NULL));
@@ -218,6 +219,8 @@ PetscErrorCode processOptions(MPI_Comm comm, Params &p) {
   PetscCheck(p.dummy_layers >= 2 && p.dummy_layers <= 6, comm, PETSC_ERR_USER_INPUT,
              "-dummy_layers %d: must be in [2, 6]", (int)p.dummy_layers);
   PetscCheck(p.t_end > 0, comm, PETSC_ERR_USER_INPUT, "-t_end %g: must be > 0", p.t_end);
+  PetscCheck(p.initial_jitter >= 0 && p.initial_jitter <= 0.25, comm, PETSC_ERR_USER_INPUT,
+             "-initial_jitter %g: must be in [0, 0.25] (units of dp)", p.initial_jitter);
   PetscCheck(p.re_density >= 1.5 && p.re_density <= 4, comm, PETSC_ERR_USER_INPUT,
              "-re_density %g: must be in [1.5, 4]", p.re_density);
   PetscCheck(p.re_laplacian >= p.re_density && p.re_laplacian <= 6, comm, PETSC_ERR_USER_INPUT,

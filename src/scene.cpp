@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 namespace mpswedge {
 
@@ -42,11 +43,27 @@ void addTank(const Params &p, ParticleStore &s) {
   }
 }
 
+namespace {
+// A pseudo-random number in [-1, 1) from an id and a stream (splitmix64): the same scene on
+// every rank and every run.
+double hashNoise(std::int64_t id, int stream) {
+  std::uint64_t z = static_cast<std::uint64_t>(id) * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(stream) * 0xD1B54A32D192ED03ull;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  z ^= z >> 31;
+  return double(z >> 11) / double(1ull << 52) - 1.0;
+}
+}  // namespace
+
 void addWaterBlock(const Params &p, ParticleStore &s) {
   const int nx = static_cast<int>(std::floor(p.water_length / p.dp + kEps));
   const int ny = static_cast<int>(std::floor(p.water_depth / p.dp + kEps));
+  const double a = p.initial_jitter * p.dp;  // -initial_jitter: a disordered start for stress tests
   for (int j = 0; j < ny; ++j)
-    for (int i = 0; i < nx; ++i) s.add(nextId(s), Kind::Fluid, Body::None, (i + 0.5) * p.dp, (j + 0.5) * p.dp);
+    for (int i = 0; i < nx; ++i) {
+      const std::int64_t id = nextId(s);
+      s.add(id, Kind::Fluid, Body::None, (i + 0.5) * p.dp + a * hashNoise(id, 1), (j + 0.5) * p.dp + a * hashNoise(id, 2));
+    }
 }
 
 void addWedge(const Params &p, ParticleStore &s) {

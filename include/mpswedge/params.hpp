@@ -30,6 +30,7 @@ struct Params {
   double dp = 0.005, dt = 0.0002, t_end = 0.15;
   bool dt_auto = false, t_end_auto = false;  // -dt auto, -t_end auto: derived in processOptions
   double re_density = 2.1, re_laplacian = 4.0;  // in units of dp
+  double initial_jitter = 0;  // random displacement of the water particles at t = 0, units of dp
 
   // Physics.
   double rho = 1000, nu = 1e-6, gravity = 9.81;
