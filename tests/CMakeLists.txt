@@ -89,3 +89,10 @@ mpswedge_bad_file(restart_other_case "-restart .*: the snapshot has -dp 0.02, th
 mpswedge_bad_file(post_truncated "mpswedge-post .*truncated.h5: .*(truncated|damaged)" $<TARGET_FILE:mpswedge-post> ${SNAP_DIR}/truncated.h5)
 mpswedge_bad_file(post_foreign "mpswedge-post .*foreign.h5: an HDF5 file, but not an mpswedge snapshot" $<TARGET_FILE:mpswedge-post> ${SNAP_DIR}/foreign.h5)
 mpswedge_bad_file(post_no_snapshots "mpswedge-post .*: no snapshots in" $<TARGET_FILE:mpswedge-post> ${CMAKE_CURRENT_BINARY_DIR})
+
+# The CI subset of the stress suite (tools/stress.py): long still water, speeds, angles,
+# time steps past the limit, a disordered start, a run past full submersion.
+add_test(NAME stress_quick
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/stress.py --quick --exe $<TARGET_FILE:mpswedge>
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/stress)
+set_tests_properties(stress_quick PROPERTIES ENVIRONMENT "${MPIEXEC_ENV}" PROCESSORS 2 TIMEOUT 900)

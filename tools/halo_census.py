@@ -19,6 +19,8 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 def census(args, n):
     out = os.path.join(args.out, f"n{n}")
+    if args.reuse and os.path.exists(os.path.join(out, "summary.json")):
+        return json.load(open(os.path.join(out, "summary.json")))
     cmd = ["mpirun", "--oversubscribe", "--mca", "mpi_yield_when_idle", "1", "-n", str(n),
            args.exe, "-case", args.case, "-dp", str(args.dp),
            "-t_end", repr(args.steps * args.dt), "-dt", repr(args.dt), "-output_dir", out,
@@ -38,6 +40,7 @@ def main():
     ap.add_argument("--steps", type=int, default=20)
     ap.add_argument("--ranks", type=int, nargs="+", default=[2, 4, 8, 16])
     ap.add_argument("--exe", default=os.path.join(ROOT, "build", "mpswedge"), help="the mpswedge binary")
+    ap.add_argument("--reuse", action="store_true", help="reuse runs already in OUT")
     ap.add_argument("--out", default=os.path.join(ROOT, "out", "halo-census"))
     args = ap.parse_args()
     rows = []
@@ -55,13 +58,13 @@ def main():
     for n, N, gm, gx, bm, bx, mig, imb in rows:
         lines.append(f"| {n} | {N / n:.0f} | {gm:.0f} / {gx:.0f} | {gm / (N / n):.3f} | {bm / 1e3:.1f} / {bx / 1e3:.1f} | "
                      f"{mig:.1f} | {imb:.3f} |")
-    # Perimeter law of compact 2D subdomains: ghosts per rank = c sqrt(N / P), fitted (least
-    # squares through the origin) on the rank counts >= 4, where METIS cuts compact pieces
-    # rather than the slabs of 2 ranks.
-    fit = [(math.sqrt(N / n), gm) for n, N, gm, *_ in rows if n >= 4] or [(math.sqrt(N / n), gm) for n, N, gm, *_ in rows]
-    c = sum(x * y for x, y in fit) / sum(x * x for x, _ in fit)
+    # Perimeter law of compact 2D subdomains: ghosts per rank = c sqrt(N / P). Few ranks cut
+    # the 3:1 water body into strips whose boundary does not shrink with P, so c is taken
+    # from the largest rank count measured, where METIS cuts compact pieces.
+    nP, NN, gP = max((r[0], r[1], r[2]) for r in rows)
+    c = gP / math.sqrt(NN / nP)
     bytes_per_ghost = sum(r[4] for r in rows) / sum(r[2] for r in rows)
-    lines += ["", f"Fit: ghosts per rank = {c:.2f} sqrt(N/P) (ranks >= 4); measured bytes per ghost per step "
+    lines += ["", f"Model: ghosts per rank = {c:.2f} sqrt(N/P) (c from {nP} ranks); measured bytes per ghost per step "
               f"{bytes_per_ghost:.0f}.", "",
               "| particles N | ranks P | owned per rank | ghosts per rank (model) | ghosts / owned | halo kB per rank per step |",
               "|---|---|---|---|---|---|"]

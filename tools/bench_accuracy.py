@@ -1,0 +1,141 @@
+#!/usr/bin/python3
+"""Run time against error: wedge30/45/60 over particle spacings and rank counts, repeated.
+
+For each (deadrise, dp, ranks, gravity, repeat) it runs
+  mpirun -n R mpswedge -case wedgeB -dp DP -dt DT(DP) -t_end auto -output_interval 0 -log_view :FILE
+with dt scaled from the paper's 0.0002 s at 0.005 m (same Courant number), to 1.2 t_sep.
+The error of force_coefficient_raw is taken against the paper's Table 1 (gravity on) and
+against this sweep's finest-resolution result (gravity off: the converged value is not
+known, the exact similarity value is printed beside it). Finished runs are kept and reused
+(OUT/runs/<key>/summary.json), so a sweep can be extended session by session.
+
+  /usr/bin/python3 tools/bench_accuracy.py --dp 0.02 0.01 --repeats 2
+  /usr/bin/python3 tools/bench_accuracy.py --dp 0.02 0.01 0.005 --ranks 1 2 --gravity 9.81 0 --repeats 3
+
+Writes OUT/accuracy.md, OUT/accuracy.csv and OUT/time_vs_error.png.
+"""
+import argparse
+import csv
+import json
+import os
+import re
+import statistics
+import subprocess
+import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+PAPER = {30: 15.40, 45: 4.17, 60: 1.17}
+EXACT = {30: 13.99, 45: 3.447, 60: 0.805}
+STAGES = ["Halo exchange", "Neighbour search", "Operators", "PPE assembly", "PPE solve"]
+
+
+def stage_times(path):
+    times, in_table = {}, False
+    for line in open(path):
+        if line.startswith("Summary of Stages"):
+            in_table = True
+            continue
+        if in_table:
+            m = re.match(r"\s*\d+:\s+(.+?):\s+([0-9.eE+-]+)\s", line)
+            if m:
+                times[m.group(1).strip()] = float(m.group(2))
+            elif times and not line.strip():
+                break
+    return times
+
+
+def one(args, b, dp, ranks, g, rep):
+    key = f"w{b}-dp{dp:g}-n{ranks}-g{g:g}-r{rep}"
+    out = os.path.join(args.out, "runs", key)
+    summ = os.path.join(out, "summary.json")
+    log = os.path.join(out, "log_view.txt")
+    if not (os.path.exists(summ) and os.path.exists(log)):
+        os.makedirs(out, exist_ok=True)
+        dt = 0.0002 * dp / 0.005
+        cmd = ["mpirun", "-n", str(ranks)] + (["--oversubscribe"] if ranks > os.cpu_count() else []) + \
+              [args.exe, "-case", f"wedge{b}", "-dp", repr(dp), "-dt", repr(dt), "-t_end", "auto", "-gravity", repr(g),
+               "-output_interval", "0", "-output_dir", out, "-log_view", ":" + log, "-progress_interval", "100000"] + args.extra
+        env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+        r = subprocess.run(cmd, env=env, capture_output=True, text=True)
+        if r.returncode:
+            sys.exit(f"failed: {' '.join(cmd)}\n{r.stdout[-1500:]}{r.stderr[-1500:]}")
+        print(f"{key}: done", flush=True)
+    s = json.load(open(summ))
+    return {"b": b, "dp": dp, "ranks": ranks, "g": g, "rep": rep, "wall": s["wall_seconds"], "raw": s["force_coefficient_raw"],
+            "fit": s["force_coefficient"], "particles": s["particles"], "steps": s["steps"], "stages": stage_times(log)}
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--deadrise", type=int, nargs="+", default=[30, 45, 60])
+    ap.add_argument("--dp", type=float, nargs="+", default=[0.02, 0.01, 0.005])
+    ap.add_argument("--ranks", type=int, nargs="+", default=[1, 2])
+    ap.add_argument("--gravity", type=float, nargs="+", default=[9.81, 0.0])
+    ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument("--exe", default=os.path.join(ROOT, "build", "mpswedge"))
+    ap.add_argument("--out", default=os.path.join(ROOT, "out", "bench-accuracy"))
+    ap.add_argument("extra", nargs="*", help="more mpswedge options (after --)")
+    args = ap.parse_args()
+    res = []
+    # Repeats outermost, so that the machine's noise spreads over every configuration alike.
+    for rep in range(args.repeats):
+        for g in args.gravity:
+            for b in args.deadrise:
+                for dp in args.dp:
+                    for n in args.ranks:
+                        res.append(one(args, b, dp, n, g, rep))
+    finest = min(args.dp)
+    lines = [f"Machine: {os.cpu_count()} cores. Medians of {args.repeats} repeats. Error of the raw coefficient: "
+             "against the paper's Table 1 with gravity, against this sweep's finest dp without.", "",
+             "| deadrise | gravity | dp | ranks | particles | steps | wall (s) | raw C | error | fitted C | "
+             + " | ".join(STAGES) + " |", "|---" * (10 + len(STAGES)) + "|"]
+    rows = []
+    for g in args.gravity:
+        for b in args.deadrise:
+            ref_off = statistics.median(r["raw"] for r in res if r["b"] == b and r["g"] == g and r["dp"] == finest)
+            for dp in args.dp:
+                for n in args.ranks:
+                    rr = [r for r in res if (r["b"], r["g"], r["dp"], r["ranks"]) == (b, g, dp, n)]
+                    wall = statistics.median(r["wall"] for r in rr)
+                    raw = statistics.median(r["raw"] for r in rr)
+                    fit = statistics.median(r["fit"] for r in rr)
+                    ref = PAPER[b] if g > 0 else ref_off
+                    err = raw / ref - 1
+                    st = [statistics.median(r["stages"].get(s, 0.0) for r in rr) for s in STAGES]
+                    lines.append(f"| {b} | {g:g} | {dp:g} | {n} | {rr[0]['particles']} | {rr[0]['steps']} | {wall:.1f} | "
+                                 f"{raw:.4f} | {100 * err:+.1f}% | {fit:.4f} | "
+                                 + " | ".join(f"{t:.1f}" for t in st) + " |")
+                    rows.append([b, g, dp, n, rr[0]["particles"], wall, raw, err, fit] + st)
+    lines += ["", "Gravity off, exact similarity values for comparison: " +
+              ", ".join(f"{b} deg {EXACT[b]}" for b in args.deadrise if b in EXACT)]
+    os.makedirs(args.out, exist_ok=True)
+    open(os.path.join(args.out, "accuracy.md"), "w").write("\n".join(lines) + "\n")
+    with open(os.path.join(args.out, "accuracy.csv"), "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["deadrise", "gravity", "dp", "ranks", "particles", "wall_s", "raw", "error", "fitted"] + STAGES)
+        w.writerows(rows)
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        fig, axes = plt.subplots(1, len(args.gravity), figsize=(6 * len(args.gravity), 4.5), squeeze=False)
+        for ax, g in zip(axes[0], args.gravity):
+            for b, mk in zip(args.deadrise, "os^v"):
+                for n, ls in zip(args.ranks, ["-", "--", ":"]):
+                    pts = [(r[5], abs(r[7])) for r in rows if r[0] == b and r[1] == g and r[3] == n and
+                           (g > 0 or r[2] != finest)]
+                    if pts:
+                        ax.loglog(*zip(*pts), marker=mk, ls=ls, label=f"{b} deg, {n} rank(s)")
+            ax.set_xlabel("wall time (s)")
+            ax.set_ylabel("|relative error| of raw C")
+            ax.set_title("gravity on: against the paper" if g > 0 else "gravity off: against the finest dp")
+            ax.legend(fontsize=7)
+        fig.tight_layout()
+        fig.savefig(os.path.join(args.out, "time_vs_error.png"), dpi=120)
+    except ImportError:
+        pass
+    print("\n".join(lines))
+
+
+if __name__ == "__main__":
+    main()
