@@ -1,6 +1,7 @@
 #include "mpswedge/postprocess.hpp"
 
 #include "mpswedge/force.hpp"
+#include "mpswedge/kernel.hpp"
 #include "mpswedge/output.hpp"
 #include "mpswedge/reference.hpp"
 #include "mpswedge/snapshot.hpp"
@@ -72,23 +73,6 @@ PetscErrorCode gatherRows(MPI_Comm comm, const std::vector<double> &mine, std::v
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-// Angle (deg, from horizontal) of the principal axis of a point cloud; NaN under 10 points.
-double principalAngle(const std::vector<double> &x, const std::vector<double> &y) {
-  if (x.size() < 10) return kNaN;
-  double mx = 0, my = 0;
-  for (std::size_t i = 0; i < x.size(); ++i) mx += x[i], my += y[i];
-  mx /= x.size();
-  my /= y.size();
-  double sxx = 0, syy = 0, sxy = 0;
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    sxx += (x[i] - mx) * (x[i] - mx);
-    syy += (y[i] - my) * (y[i] - my);
-    sxy += (x[i] - mx) * (y[i] - my);
-  }
-  const double theta = 0.5 * std::atan2(2 * sxy, sxx - syy);
-  return std::fabs(theta) * 180.0 / M_PI;
-}
-
 }  // namespace
 
 PetscErrorCode postProcess(MPI_Comm comm, const PostOptions &opt, PostResult &result) {
@@ -126,12 +110,14 @@ PetscErrorCode postProcess(MPI_Comm comm, const PostOptions &opt, PostResult &re
   SnapshotInfo info;
   double fmax = 0, worst = 0, jet_sum = 0;
   int jet_n = 0, compared = 0;
+  double n0 = 0;  // number density of the initial lattice, for the droplet test
   std::vector<std::pair<double, std::vector<double>>> wall_hist;  // (t, wedge wall rows) per snapshot
   for (const auto &sn : snaps) {
     ParticleStore s;
     std::vector<double> lx, ly;
     RunState st;
     PetscCall(readSnapshot(comm, "mpswedge-post", sn.path, s, lx, ly, info, &st));
+    n0 = latticeConstants(info.dp, info.re_density, info.re_laplacian).n0;
     // The force as the solver computes it: F = -sum P ds n_y over the wedge's wall particles.
     double fy = 0;
     std::vector<double> wall, fluid;  // (x, y, p) rows
@@ -140,7 +126,7 @@ PetscErrorCode postProcess(MPI_Comm comm, const PostOptions &opt, PostResult &re
         fy -= s.p[i] * s.ds[i] * s.ny[i];
         wall.insert(wall.end(), {s.x[i], s.y[i], s.p[i]});
       }
-      if (s.isFluid(i) && s.y[i] > info.water_depth - 2 * info.dp) fluid.insert(fluid.end(), {s.x[i], s.y[i], s.p[i]});
+      if (s.isFluid(i) && s.y[i] > info.water_depth - 0.5) fluid.insert(fluid.end(), {s.x[i], s.y[i], s.n[i]});
     }
     PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &fy, 1, MPI_DOUBLE, MPI_SUM, comm));
     std::vector<double> walls, fluids;
@@ -165,29 +151,32 @@ PetscErrorCode postProcess(MPI_Comm comm, const PostOptions &opt, PostResult &re
     force_rows += buf;
     if (std::isfinite(rel) && std::fabs(fy) > 1e-9 * std::max(fmax, 1.0)) worst = std::max(worst, rel);
     if (info.scene != "wedge" || t <= 0) continue;
-    // Wetted half-width: the outermost wall particle with a pressure above 5% of the peak
-    // (the jet beyond the spray root carries almost none), the peak itself, and the highest
-    // fluid contact with the side (the jet tip on the body). Means of both sides.
-    double pmax = 0;
-    for (std::size_t r = 0; r < walls.size(); r += 3) pmax = std::max(pmax, walls[r + 2]);
+    // Wetted half-width: the outermost wall particle with a pressure above 0.05 rho V^2 (the
+    // jet beyond the spray root carries almost none; an absolute bound is immune to the odd
+    // pressure spike), the pressure peak, and the highest fluid contact with the side (the
+    // jet tip on the body). Means of both sides.
+    const double p_wet = 0.05 * info.rho * V * V;
     double c_p[2] = {0, 0}, c_peak[2] = {0, 0}, p_peak[2] = {-1, -1}, tip[2] = {0, 0};
     for (std::size_t r = 0; r < walls.size(); r += 3) {
       const int side = walls[r] > xc;
       const double dist = std::fabs(walls[r] - xc);
       if (dist > info.half_breadth) continue;
-      if (walls[r + 2] > 0.05 * pmax) c_p[side] = std::max(c_p[side], dist);
+      if (walls[r + 2] > p_wet) c_p[side] = std::max(c_p[side], dist);
       if (walls[r + 2] > p_peak[side]) p_peak[side] = walls[r + 2], c_peak[side] = dist;
     }
-    std::vector<double> jx[2], jy[2];
+    // The jet after separation: its tip is the highest fluid particle above the knuckle and
+    // outside the breadth that is not an isolated droplet (n > 0.4 n0); the jet angle is
+    // that of the line from the knuckle to it.
+    const double yk = ykeel + info.wedge_height;
+    double jet_y[2] = {-1, -1}, jet_dx[2] = {0, 0};
     for (std::size_t r = 0; r < fluids.size(); r += 3) {
       const double x = fluids[r], y = fluids[r + 1], dist = std::fabs(x - xc);
       const int side = x > xc;
       const double gap = (y - ykeel - dist * tb) * std::cos(b);  // distance above the side line
       if (dist <= info.half_breadth && gap > -0.5 * info.dp && gap < 1.5 * info.dp) tip[side] = std::max(tip[side], dist);
-      // The jet after separation: water above the knuckle, outside the breadth.
-      if (dist > info.half_breadth + info.dp && y > ykeel + info.wedge_height - 2 * info.dp) {
-        jx[side].push_back(x);
-        jy[side].push_back(y);
+      if (dist > info.half_breadth && y > yk && fluids[r + 2] > 0.4 * n0 && y > jet_y[side]) {
+        jet_y[side] = y;
+        jet_dx[side] = dist - info.half_breadth;
       }
     }
     const double cpm = 0.5 * (c_p[0] + c_p[1]), cpk = 0.5 * (c_peak[0] + c_peak[1]);
@@ -195,11 +184,16 @@ PetscErrorCode postProcess(MPI_Comm comm, const PostOptions &opt, PostResult &re
                   0.5 * (tip[0] + tip[1]), k * V * t, cpm / (V * t), (ykeel + cpk * tb - info.water_depth) / (V * t));
     wet_rows += buf;
     if (t > info.t_sep) {
-      const double al = principalAngle(jx[0], jy[0]), ar = principalAngle(jx[1], jy[1]);
+      auto angle = [&](int side) {
+        return jet_y[side] > 0 ? std::atan2(jet_y[side] - yk, jet_dx[side]) * 180 / M_PI : kNaN;
+      };
+      const double al = angle(0), ar = angle(1);
       std::snprintf(buf, sizeof(buf), "%ld,%.9g,%.4g,%.4g,%.4g\n", st.step, t, t / info.t_sep, al, ar);
       jet_rows += buf;
+      // The mean leaves out the first frames of the separation (t < 1.2 t_sep), while the
+      // jet is still forming.
       for (double a : {al, ar})
-        if (std::isfinite(a)) jet_sum += a, ++jet_n;
+        if (std::isfinite(a) && t >= 1.2 * info.t_sep) jet_sum += a, ++jet_n;
     }
     wall_hist.emplace_back(t, std::move(walls));
   }
@@ -266,7 +260,8 @@ PetscErrorCode postProcess(MPI_Comm comm, const PostOptions &opt, PostResult &re
                           "  wetted half-width / (V t): Wagner k = %.3f; spray root z / (V t): Wagner %.3f, exact %.3f"
                           " (per snapshot in post/wetted_width.csv)\n",
                           reference::wagnerK(info.deadrise), M_PI / 2 - 1, reference::exactSprayRoot(info.deadrise)));
-    PetscCall(PetscPrintf(comm, "  jet angle after separation: %.1f deg from horizontal (post/jet_angle.csv)\n",
+    PetscCall(PetscPrintf(comm, "  jet angle after separation (knuckle to jet tip, mean from 1.2 t_sep on): %.1f deg from horizontal "
+                          "(post/jet_angle.csv)\n",
                           result.jet_angle));
     for (const auto &f : profiles) PetscCall(PetscPrintf(comm, "  pressure along the sides vs MLM: %s\n", f.c_str()));
   }

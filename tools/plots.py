@@ -41,11 +41,18 @@ def plot_force(runs, labels, out):
     fig, ax = plt.subplots(figsize=(7, 4.2))
     s0 = summary(runs[0])
     tsep = s0.get("t_sep", 1.0)
-    for run, label in zip(runs, labels):
+    for k, (run, label) in enumerate(zip(runs, labels)):
         t, c = force_csv(run)
         s = summary(run)
-        ax.plot(t / tsep, c, lw=0.8, label=f"{label}: raw mean {s.get('force_coefficient_raw', float('nan')):.2f}, "
-                                          f"oscillation {s.get('force_oscillation', float('nan')):.2f}")
+        color = f"C{k}"
+        ax.plot(t / tsep, c, lw=0.4, alpha=0.35, color=color)
+        # A moving mean over 0.05 t_sep shows the trend under the step-to-step noise.
+        w = max(1, int(round(0.05 * tsep / (t[1] - t[0])))) if len(t) > 1 else 1
+        cm = np.convolve(c, np.ones(w) / w, mode="same")
+        ax.plot(t / tsep, cm, lw=1.4, color=color,
+                label=f"{label}: raw mean {s.get('force_coefficient_raw', float('nan')):.2f}, "
+                      f"oscillation {s.get('force_oscillation', float('nan')):.2f} (thin: every step; thick: "
+                      f"mean over {w} steps)")
     ax.axhline(s0["mlm"], color="k", ls="--", lw=1, label=f"MLM {s0['mlm']:.2f}")
     if s0.get("exact_similarity") is not None:
         ax.axhline(s0["exact_similarity"], color="tab:green", ls=":", lw=1.2,
