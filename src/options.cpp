@@ -3,6 +3,7 @@
 // command line always wins.
 #include "mpswedge/params.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -280,7 +281,8 @@ PetscErrorCode processOptions(MPI_Comm comm, Params &p) {
     PetscCheck(keel_travel < p.water_depth - 3 * p.dp, comm, PETSC_ERR_USER_INPUT,
                "-t_end %g: the keel would hit the tank bottom; allowed t_end < %g s", p.t_end,
                (p.water_depth - 3 * p.dp) / p.velocity);
-    u_ref = std::max(u_ref, p.velocity);
+    // Wagner's spray root runs at dc/dt = k V and the jet at about twice that.
+    u_ref = std::max({u_ref, p.velocity, M_PI / p.tanb() * p.velocity});
   }
   const double dt_max_cfl = p.cfl_max * p.dp / std::max(u_ref, 1e-12);
   const double dt_max_visc = p.nu > 0 ? 0.2 * p.dp * p.dp / p.nu : dt_max_cfl;

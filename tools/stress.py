@@ -99,7 +99,7 @@ def main():
         print(f"{name}: {'ok' if ok else 'FAILED'}: {what}", flush=True)
 
     # 1. Still water for 10 s (2 s quick): bottom pressure error and disorder stay bounded.
-    dp = 0.05 if q else 0.02
+    dp = 0.025 if q else 0.02
     T = 2.0 if q else 10.0
     for name, extra in (("hydrostatic_long", []), ("hydrostatic_jitter", ["-initial_jitter", "0.1"])):
         if q and name == "hydrostatic_jitter":
@@ -109,12 +109,17 @@ def main():
                                                 "-output_interval", "0.25"])
         rws = force_rows(out)
         expected = 1000 * 9.81 * 0.5
-        err = [abs(float(r["p_bottom"]) / expected - 1) for r in rws if float(r["t"]) > 0.5]
+        # The bottom pressure of one step is noisy; its means over 0.25 s windows must stay close.
+        tt = np.array([float(r["t"]) for r in rws])
+        pb = np.array([float(r["p_bottom"]) for r in rws])
+        err = [abs(pb[(tt > w) & (tt <= w + 0.25)].mean() / expected - 1) for w in np.arange(0.5, T - 0.2, 0.25)
+               if ((tt > w) & (tt <= w + 0.25)).any()]
         dis = disorder(out)
         worst_err = max(err) if err else float("nan")
         late = [d for t, d in dis if t > T / 2]
-        ok = code == 0 and no_nan(out) and worst_err < 0.10 and late and max(late) < 0.05
-        record(name, ok, f"{T:g} s; max bottom-pressure error after 0.5 s {100 * worst_err:.1f}% (bound 10%); "
+        ok = code == 0 and no_nan(out) and worst_err < 0.05 and late and max(late) < 0.05
+        record(name, ok, f"{T:g} s; worst 0.25-s mean of the bottom-pressure error after 0.5 s {100 * worst_err:.1f}% "
+                         f"(bound 5%); "
                          f"number-density spread at the end {100 * (dis[-1][1] if dis else float('nan')):.2f}% "
                          f"(bound 5%)", cmd)
         if name == "hydrostatic_long" and dis and rws:
@@ -134,12 +139,13 @@ def main():
             except ImportError:
                 pass
 
-    # 2. Entry speed, gravity off: C must not depend on V (the scaled problem is the same).
+    # 2. Entry speed, gravity off: C must not depend on V. With dt = 0.001 s / V (the same
+    # Courant number at every speed) the scaled problem is the same but for viscosity.
     speeds = [0.5, 5, 20] if q else [0.5, 1, 2, 5, 10, 20]
     cs = []
     for V in speeds:
         code, text, out, cmd = run(args, f"speed_{V:g}", ["-case", "wedge45", "-dp", "0.02", "-gravity", "0",
-                                                         "-velocity", str(V), "-dt", "auto", "-t_end", "auto",
+                                                         "-velocity", str(V), "-dt", repr(0.001 / V), "-t_end", "auto",
                                                          "-output_interval", "0"])
         s = json.load(open(os.path.join(out, "summary.json"))) if code == 0 else {}
         cs.append(s.get("force_coefficient_raw", float("nan")))
