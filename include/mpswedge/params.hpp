@@ -41,7 +41,7 @@ struct Params {
 
   // Pressure Poisson equation and stabilisation.
   double ppe_gamma = 0.01;
-  double ppe_pmat_radius = 0;  // preconditioner from the Laplacian of this radius (units of dp); 0: the operator
+  double ppe_pmat_radius = 2.1;  // preconditioner from the Laplacian of this radius (units of dp); 0: the operator
   WallPressure wall_pressure = WallPressure::Neumann;
   GradientForm pressure_gradient = GradientForm::Min;
   double surface_alpha = 0.9, surface_beta = 0.97, surface_beta_low = 0.8;
