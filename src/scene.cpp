@@ -43,9 +43,6 @@ void addTank(const Params &p, ParticleStore &s) {
   }
 }
 
-namespace {
-// A pseudo-random number in [-1, 1) from an id and a stream (splitmix64): the same scene on
-// every rank and every run.
 double hashNoise(std::int64_t id, int stream) {
   std::uint64_t z = static_cast<std::uint64_t>(id) * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(stream) * 0xD1B54A32D192ED03ull;
   z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
@@ -53,7 +50,6 @@ double hashNoise(std::int64_t id, int stream) {
   z ^= z >> 31;
   return double(z >> 11) / double(1ull << 52) - 1.0;
 }
-}  // namespace
 
 void addWaterBlock(const Params &p, ParticleStore &s) {
   const int nx = static_cast<int>(std::floor(p.water_length / p.dp + kEps));

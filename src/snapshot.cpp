@@ -82,15 +82,11 @@ std::vector<double> interleave(const std::vector<double> &a, const std::vector<d
   return out;
 }
 
-// Collective write of rows [first, first + count) of an (n x ncomp) dataset.
-herr_t writeRows(hid_t file, const char *name, hid_t type, hsize_t n, hsize_t ncomp, hsize_t first, hsize_t count,
-                 const void *buf) {
-  const int rank = ncomp > 1 ? 2 : 1;
-  hsize_t dims[2] = {n, ncomp}, start[2] = {first, 0}, cnt[2] = {count, ncomp};
-  Handle space(H5Screate_simple(rank, dims, NULL), H5Sclose);
-  Handle dset(H5Dcreate2(file, name, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose);
-  if (!space.ok() || !dset.ok()) return -1;
-  if (n == 0) return 0;  // an empty dataset has no storage to write (the history at step 0)
+// Collective transfer of this rank's rows [first, first + count) of a dataset (none when
+// count is 0: every rank must take part).
+herr_t transferRows(hid_t dset, hid_t space, hid_t type, int rank, hsize_t first, hsize_t count, hsize_t ncomp,
+                    void *buf, bool write) {
+  hsize_t start[2] = {first, 0}, cnt[2] = {count, ncomp};
   Handle mem(H5Screate_simple(rank, cnt, NULL), H5Sclose);
   if (count > 0) {
     if (H5Sselect_hyperslab(space, H5S_SELECT_SET, start, NULL, cnt, NULL) < 0) return -1;
@@ -100,7 +96,19 @@ herr_t writeRows(hid_t file, const char *name, hid_t type, hsize_t n, hsize_t nc
   }
   Handle xfer(H5Pcreate(H5P_DATASET_XFER), H5Pclose);
   H5Pset_dxpl_mpio(xfer, H5FD_MPIO_COLLECTIVE);
-  return H5Dwrite(dset, type, mem, space, xfer, buf);
+  return write ? H5Dwrite(dset, type, mem, space, xfer, buf) : H5Dread(dset, type, mem, space, xfer, buf);
+}
+
+// Collective write of rows [first, first + count) of an (n x ncomp) dataset.
+herr_t writeRows(hid_t file, const char *name, hid_t type, hsize_t n, hsize_t ncomp, hsize_t first, hsize_t count,
+                 const void *buf) {
+  const int rank = ncomp > 1 ? 2 : 1;
+  hsize_t dims[2] = {n, ncomp};
+  Handle space(H5Screate_simple(rank, dims, NULL), H5Sclose);
+  Handle dset(H5Dcreate2(file, name, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose);
+  if (!space.ok() || !dset.ok()) return -1;
+  if (n == 0) return 0;  // an empty dataset has no storage to write (the history at step 0)
+  return transferRows(dset, space, type, rank, first, count, ncomp, const_cast<void *>(buf), true);
 }
 
 // Collective read of rows [first, first + count); the dataset must have n rows of ncomp.
@@ -116,17 +124,7 @@ herr_t readRows(hid_t file, const char *name, hid_t type, hsize_t n, hsize_t nco
   H5Sget_simple_extent_dims(space, dims, NULL);
   if (dims[0] != n || (rank == 2 && dims[1] != ncomp)) return -3;
   if (n == 0) return 0;
-  hsize_t start[2] = {first, 0}, cnt[2] = {count, ncomp};
-  Handle mem(H5Screate_simple(rank, cnt, NULL), H5Sclose);
-  if (count > 0) {
-    if (H5Sselect_hyperslab(space, H5S_SELECT_SET, start, NULL, cnt, NULL) < 0) return -1;
-  } else {
-    H5Sselect_none(space);
-    H5Sselect_none(mem);
-  }
-  Handle xfer(H5Pcreate(H5P_DATASET_XFER), H5Pclose);
-  H5Pset_dxpl_mpio(xfer, H5FD_MPIO_COLLECTIVE);
-  return H5Dread(dset, type, mem, space, xfer, buf) < 0 ? -4 : 0;
+  return transferRows(dset, space, type, rank, first, count, ncomp, buf, false) < 0 ? -4 : 0;
 }
 
 // Length of a 1-D dataset, -1 when absent.

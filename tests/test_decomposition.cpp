@@ -15,14 +15,8 @@ using namespace mpswedge;
 
 namespace {
 
-// A deterministic pseudo-random number in [-1, 1) from an id and a stream (splitmix64).
-double noise(std::int64_t id, int stream) {
-  std::uint64_t z = static_cast<std::uint64_t>(id) * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(stream) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  z ^= z >> 31;
-  return double(z >> 11) / double(1ull << 52) - 1.0;
-}
+// Disturbances from the scene's id hash: the same on every rank.
+double noise(std::int64_t id, int stream) { return hashNoise(id, stream + 10); }
 
 // Moves fluid particles by up to `amp` (m) each way, kept inside the tank's water region,
 // and gives every particle field values that identify it; the same on every rank.

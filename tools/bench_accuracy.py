@@ -18,30 +18,16 @@ import argparse
 import csv
 import json
 import os
-import re
 import statistics
 import subprocess
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "tools"))
+from mpslog import stage_times  # noqa: E402
 PAPER = {30: 15.40, 45: 4.17, 60: 1.17}
 EXACT = {30: 13.99, 45: 3.447, 60: 0.805}
 STAGES = ["Halo exchange", "Neighbour search", "Operators", "PPE assembly", "PPE solve"]
-
-
-def stage_times(path):
-    times, in_table = {}, False
-    for line in open(path):
-        if line.startswith("Summary of Stages"):
-            in_table = True
-            continue
-        if in_table:
-            m = re.match(r"\s*\d+:\s+(.+?):\s+([0-9.eE+-]+)\s", line)
-            if m:
-                times[m.group(1).strip()] = float(m.group(2))
-            elif times and not line.strip():
-                break
-    return times
 
 
 def one(args, b, dp, ranks, g, rep):

@@ -15,29 +15,14 @@ import argparse
 import csv
 import json
 import os
-import re
 import statistics
 import subprocess
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "tools"))
+from mpslog import stage_times  # noqa: E402
 STAGES = ["Setup", "Halo exchange", "Neighbour search", "Operators", "PPE assembly", "PPE solve", "Output"]
-
-
-def stage_times(path):
-    """Seconds per log stage from -log_view's 'Summary of Stages' table (max over ranks)."""
-    times, in_table = {}, False
-    for line in open(path):
-        if line.startswith("Summary of Stages"):
-            in_table = True
-            continue
-        if in_table:
-            m = re.match(r"\s*\d+:\s+(.+?):\s+([0-9.eE+-]+)\s", line)
-            if m:
-                times[m.group(1).strip()] = float(m.group(2))
-            elif times and not line.strip():
-                break
-    return times
 
 
 def run(args, ranks, tag):

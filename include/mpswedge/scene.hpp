@@ -8,10 +8,16 @@
 #include "mpswedge/params.hpp"
 #include "mpswedge/particles.hpp"
 
+#include <cstdint>
+
 namespace mpswedge {
 
 // Appends the whole scene, with ids 0..N-1 in a fixed order, to `all` (owned = size).
 void buildScene(const Params &p, ParticleStore &all);
+
+// A pseudo-random number in [-1, 1) from an id and a stream (splitmix64): the same on every
+// rank and every run (the -initial_jitter of the water, and the tests' disturbances).
+double hashNoise(std::int64_t id, int stream);
 
 // The parts, exposed for tests.
 void addTank(const Params &p, ParticleStore &s);
