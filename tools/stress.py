@@ -106,7 +106,7 @@ def main():
             T = 1.0
         code, text, out, cmd = run(args, name, ["-case", "hydrostatic", "-tank_length", "0.5", "-tank_height", "0.6",
                                                 "-water_depth", "0.5", "-dp", str(dp), "-dt", "auto", "-t_end", str(T),
-                                                "-output_interval", "0.25"])
+                                                "-output_interval", "0.25"] + extra)
         rws = force_rows(out)
         expected = 1000 * 9.81 * 0.5
         # The bottom pressure of one step is noisy; its means over 0.25 s windows must stay close.
@@ -154,11 +154,14 @@ def main():
     record("speed_independence", spread < 0.02, f"raw C over V = {speeds}: spread {100 * spread:.2f}% (bound 2%)",
            "the speed_* runs")
 
-    # 3. Deadrise from 10 to 80 deg (breadth 0.6 m, gravity off): runs end cleanly.
+    # 3. Deadrise from 10 to 80 deg (breadth 0.6 m, gravity off): runs end cleanly. At 80 deg
+    # a 0.6 m wedge would separate only after 1.1 m of travel, deeper than the tank: 0.2 m.
     angles = [20, 70] if q else [10, 20, 30, 45, 60, 70, 80]
     for b in angles:
-        dpb = 0.02 if b >= 20 else 0.01
+        dpb = 0.02 if 20 <= b <= 70 else 0.01
+        breadth = "0.6" if b <= 70 else "0.2"
         code, text, out, cmd = run(args, f"deadrise_{b}", ["-case", "wedge30b", "-deadrise", str(b), "-dp", str(dpb),
+                                                          "-wedge_breadth", breadth,
                                                           "-gravity", "0", "-dt", "auto", "-t_end", "auto",
                                                           "-output_interval", "0"], ranks=2)
         s = json.load(open(os.path.join(out, "summary.json"))) if code == 0 else {}
