@@ -131,7 +131,6 @@ PetscErrorCode Simulation::restartFrom() {
   pb_hist_ = st.pb_hist;
   front_hist_ = st.front_hist;
   its_hist_ = st.its_hist;
-  for (std::size_t k = 0; k < t_hist_.size(); ++k) PetscCall(logRow(k));
   if (!t_hist_.empty()) summary_.front = front_hist_.back();
   if (rank == 0) recoverSeries(p_.output_dir, st.step, series_);
   last_snapshot_step_ = step_;

@@ -72,6 +72,9 @@ PetscErrorCode Simulation::setup() {
   summary_.particles = static_cast<long>(s_.size());
   PetscCall(halo_.layGrid(comm_, s_, c_.re_lap, p_.tank_height, p_.repartition_imbalance));
   nsteps_ = static_cast<PetscInt>(std::llround(p_.t_end / p_.dt));
+  // A restart is read and checked before any output is opened: a bad -restart FILE must
+  // leave the force.csv of the run being resumed as it was.
+  if (!p_.restart.empty()) PetscCall(restartFrom());
   PetscCall(makeOutputDir(comm_, p_.output_dir));
   PetscCall(force_log_.open(comm_, p_.output_dir + "/force.csv", "step,t,Fy,C,Fy_exchange,p_bottom,front,ppe_iterations"));
   if (p_.restart.empty()) {
@@ -79,10 +82,10 @@ PetscErrorCode Simulation::setup() {
     PetscCall(halo_.buildGhosts(s_));
     PetscCall(searchNeighbours());
     numberDensity(s_, nb_, c_.re_n);
-    for (std::size_t i = 0; i < s_.owned; ++i) s_.lx[i] = s_.x[i], s_.ly[i] = s_.y[i];
+    s_.rememberListPositions();
     if (p_.output_interval > 0 || p_.output_interval_steps > 0) PetscCall(writeSnapshotNow());
   } else {
-    PetscCall(restartFrom());
+    for (std::size_t k = 0; k < t_hist_.size(); ++k) PetscCall(logRow(k));  // the history so far
   }
   PetscCall(PetscPrintf(comm_,
                         "mpswedge: case %s (%s), %ld particles on %d ranks, dp %g m, dt %g s, %d steps to t = %g s\n"
@@ -140,7 +143,7 @@ PetscErrorCode Simulation::step() {
 
   PetscCall(PetscLogStagePush(st->neighbours));
   PetscCall(searchNeighbours());
-  for (std::size_t i = 0; i < s_.owned; ++i) s_.lx[i] = s_.x[i], s_.ly[i] = s_.y[i];  // for checkpoints
+  s_.rememberListPositions();  // for checkpoints
   PetscCall(PetscLogStagePop());
 
   PetscCall(PetscLogStagePush(st->operators));

@@ -7,6 +7,7 @@
 #   post           mpswedge-post reproduces force.csv within 1e-10 relative
 #   xdmf           the XDMF parses and every dataset it names exists with its shape
 #   bad_files      prepares a truncated, a text and a foreign HDF5 file for the bad-input tests
+#   bad_restart_keeps_output  a failed -restart into a run's directory leaves its force.csv as it was
 set -euo pipefail
 mode=$1 dir=$2 mpiexec=$3 exe=$4 post=$5 src=$6
 opts=(-case wedge45 -dp 0.02 -dt 0.0008 -t_end 0.08 -ppe_ksp_rtol 1e-12 -progress_interval 1000)
@@ -47,6 +48,13 @@ case $mode in
     head -c 3000 "$dir/full/snapshots/snap_000050.h5" > "$dir/truncated.h5"
     echo "not hdf5" > "$dir/text.h5"
     /usr/bin/python3 -c "import h5py, sys; h5py.File(sys.argv[1], 'w').create_dataset('x', data=[1.0, 2.0])" "$dir/foreign.h5"
+    ;;
+  bad_restart_keeps_output)
+    rm -rf "$dir/keep" && mkdir -p "$dir/keep" && cp "$dir/full/force.csv" "$dir/keep/force.csv"
+    if run -n 1 "$exe" "${opts[@]}" -restart "$dir/truncated.h5" -output_dir "$dir/keep" > "$dir/keep.log" 2>&1; then
+      echo "the restart from a truncated file did not fail"; exit 1
+    fi
+    cmp "$dir/full/force.csv" "$dir/keep/force.csv" && echo "failed restart: force.csv left as it was"
     ;;
   *) echo "unknown mode $mode"; exit 2 ;;
 esac

@@ -52,6 +52,10 @@ struct ParticleStore {
   void resize(std::size_t m) {
     forEachField([m](auto &a) { a.resize(m); });
   }
+  // Records where the neighbour list is built (checkpoints need it for an exact restart).
+  void rememberListPositions() {
+    for (std::size_t i = 0; i < owned; ++i) lx[i] = x[i], ly[i] = y[i];
+  }
   // Drops the ghost entries.
   void dropGhosts() { resize(owned); }
 
