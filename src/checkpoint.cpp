@@ -1,12 +1,6 @@
 // The Simulation's snapshots and restart (the HDF5 format itself is in snapshot.cpp).
 #include "mpswedge/simulation.hpp"
 
-#include "mpswedge/operators.hpp"
-
-#include <dirent.h>
-#include <hdf5.h>
-
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -14,31 +8,13 @@ namespace mpswedge {
 
 namespace {
 
-// The snapshots of an earlier run up to `last_step`, from their files (rank 0 lists them).
+// The snapshots of an earlier run up to `last_step`, for the XDMF index (rank 0 lists them).
 void recoverSeries(const std::string &output_dir, long last_step, std::vector<SnapshotEntry> &series) {
   series.clear();
-  const std::string dir = output_dir + "/snapshots";
-  DIR *d = opendir(dir.c_str());
-  if (!d) return;
-  while (dirent *e = readdir(d)) {
-    long step;
-    char tail;
-    if (std::sscanf(e->d_name, "snap_%ld.h%c", &step, &tail) != 2 || step > last_step) continue;
-    const std::string name = e->d_name;
-    if (name.size() < 3 || name.compare(name.size() - 3, 3, ".h5") != 0) continue;
-    hid_t f = H5Fopen((dir + "/" + name).c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-    if (f < 0) continue;
-    double t = 0;
-    if (H5Aexists(f, "time") > 0) {
-      hid_t a = H5Aopen(f, "time", H5P_DEFAULT);
-      H5Aread(a, H5T_NATIVE_DOUBLE, &t);
-      H5Aclose(a);
-    }
-    H5Fclose(f);
-    series.push_back({"snapshots/" + name, t, step});
+  for (const auto &f : listSnapshots(output_dir)) {
+    const double t = snapshotTime(output_dir + "/snapshots/" + f.name);
+    if (f.step <= last_step && std::isfinite(t)) series.push_back({"snapshots/" + f.name, t, f.step});
   }
-  closedir(d);
-  std::sort(series.begin(), series.end(), [](const SnapshotEntry &a, const SnapshotEntry &b) { return a.step < b.step; });
 }
 
 }  // namespace

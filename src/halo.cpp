@@ -92,6 +92,18 @@ PetscErrorCode receiveAll(PetscSF sf, ParticleStore &s, PetscInt nrecv, double &
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+// Keeps the entries with keep[i] set, in order, as the owned particles (no ghosts).
+void keepOnly(ParticleStore &s, const std::vector<char> &keep) {
+  std::size_t w = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (!keep[i]) continue;
+    if (w != i) s.forEachField([&](auto &a) { a[w] = a[i]; });
+    ++w;
+  }
+  s.resize(w);
+  s.owned = w;
+}
+
 }  // namespace
 
 Halo::~Halo() { (void)PetscSFDestroy(&ghost_sf_); }
@@ -123,17 +135,14 @@ PetscErrorCode Halo::distribute(ParticleStore &s) {
   PetscCall(repartition(s, rank_ == 0));
   stats_.repartitions = 0;
   // Keep what this rank owns; every rank built the same scene.
-  std::size_t w = 0;
+  std::vector<char> mine(s.size());
   for (std::size_t i = 0; i < s.size(); ++i) {
     const long c = cells_.cellOf(s.x[i], s.y[i]);
     PetscCheck(c >= 0, PETSC_COMM_SELF, PETSC_ERR_PLIB, "scene particle %lld outside the cell grid",
                (long long)s.id[i]);
-    if (cells_.owner(c) != rank_) continue;
-    if (w != i) s.forEachField([&](auto &a) { a[w] = a[i]; });
-    ++w;
+    mine[i] = cells_.owner(c) == rank_;
   }
-  s.resize(w);
-  s.owned = w;
+  keepOnly(s, mine);
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -204,14 +213,10 @@ PetscErrorCode Halo::migrate(ParticleStore &s, Escape &e, bool allow_repartition
   PetscCall(PetscSFDestroy(&sf));
   stats_.immigrants += nrecv;
   // Close the gaps the emigrants left; the immigrants follow the staying particles.
-  std::size_t w = 0;
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    if (i < leaving.size() && leaving[i]) continue;
-    if (w != i) s.forEachField([&](auto &a) { a[w] = a[i]; });
-    ++w;
-  }
-  s.resize(w);
-  s.owned = w;
+  std::vector<char> stay(s.size(), 1);
+  for (std::size_t i = 0; i < leaving.size(); ++i) stay[i] = !leaving[i];
+  keepOnly(s, stay);
+  const std::size_t w = s.owned;
   // Owned particles in id order: the PPE rows, and with them the solver's round-off, then
   // depend only on which particles a rank owns, not on the history that brought them.
   bool sorted = true;

@@ -108,6 +108,11 @@ double Params::tSeparation() const {
   return wedgeHalfBreadth() / (k * velocity);
 }
 
+const char *sceneName(SceneType s) {
+  return s == SceneType::Wedge ? "wedge" : s == SceneType::Hydrostatic ? "hydrostatic" : "dambreak";
+}
+const char *placementName(Placement p) { return p == Placement::Lattice ? "lattice" : "conforming"; }
+
 namespace {
 bool parseNumber(const char *text, double &v) {
   char *end = nullptr;

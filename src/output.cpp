@@ -107,6 +107,20 @@ std::string JsonObject::str() const {
   return out + "}\n";
 }
 
+PetscErrorCode gatherOnRoot(MPI_Comm comm, const std::vector<double> &mine, std::vector<double> &all) {
+  PetscMPIInt size, rank;
+  PetscFunctionBeginUser;
+  PetscCallMPI(MPI_Comm_size(comm, &size));
+  PetscCallMPI(MPI_Comm_rank(comm, &rank));
+  int count = static_cast<int>(mine.size());
+  std::vector<int> counts(size), displs(size, 0);
+  PetscCallMPI(MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm));
+  for (int r = 1; r < size; ++r) displs[r] = displs[r - 1] + counts[r - 1];
+  all.assign(rank == 0 ? displs[size - 1] + counts[size - 1] : 0, 0.0);
+  PetscCallMPI(MPI_Gatherv(mine.data(), count, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE, 0, comm));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 PetscErrorCode writeFileAtomic(MPI_Comm comm, const std::string &path, const std::string &text) {
   PetscMPIInt rank;
   int ok = 1;

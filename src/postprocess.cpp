@@ -6,7 +6,6 @@
 #include "mpswedge/reference.hpp"
 #include "mpswedge/snapshot.hpp"
 
-#include <dirent.h>
 #include <sys/stat.h>
 
 #include <algorithm>
@@ -23,26 +22,6 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-struct Snap {
-  std::string path;
-  long step;
-};
-
-std::vector<Snap> listSnapshots(const std::string &dir) {
-  std::vector<Snap> out;
-  DIR *d = opendir((dir + "/snapshots").c_str());
-  if (!d) return out;
-  while (dirent *e = readdir(d)) {
-    long step;
-    const std::string name = e->d_name;
-    if (std::sscanf(e->d_name, "snap_%ld", &step) == 1 && name.size() > 3 && name.compare(name.size() - 3, 3, ".h5") == 0)
-      out.push_back({dir + "/snapshots/" + name, step});
-  }
-  closedir(d);
-  std::sort(out.begin(), out.end(), [](const Snap &a, const Snap &b) { return a.step < b.step; });
-  return out;
-}
-
 // Fy per step from force.csv (third column), empty when there is none.
 std::map<long, double> readForceCsv(const std::string &path) {
   std::map<long, double> f;
@@ -58,21 +37,6 @@ std::map<long, double> readForceCsv(const std::string &path) {
   return f;
 }
 
-// Gathers rows of `width` doubles from every rank to rank 0.
-PetscErrorCode gatherRows(MPI_Comm comm, const std::vector<double> &mine, std::vector<double> &all) {
-  PetscMPIInt size, rank;
-  PetscFunctionBeginUser;
-  PetscCallMPI(MPI_Comm_size(comm, &size));
-  PetscCallMPI(MPI_Comm_rank(comm, &rank));
-  int count = static_cast<int>(mine.size());
-  std::vector<int> counts(size), displs(size, 0);
-  PetscCallMPI(MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm));
-  for (int r = 1; r < size; ++r) displs[r] = displs[r - 1] + counts[r - 1];
-  all.assign(rank == 0 ? displs[size - 1] + counts[size - 1] : 0, 0.0);
-  PetscCallMPI(MPI_Gatherv(mine.data(), count, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE, 0, comm));
-  PetscFunctionReturn(PETSC_SUCCESS);
-}
-
 }  // namespace
 
 PetscErrorCode postProcess(MPI_Comm comm, const PostOptions &opt, PostResult &result) {
@@ -81,10 +45,10 @@ PetscErrorCode postProcess(MPI_Comm comm, const PostOptions &opt, PostResult &re
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
   result = PostResult{};
   const bool single = opt.input.size() > 3 && opt.input.compare(opt.input.size() - 3, 3, ".h5") == 0;
-  std::vector<Snap> snaps;
+  std::vector<SnapshotFile> snaps;
   std::string dir = opt.input;
   if (single) {
-    snaps.push_back({opt.input, -1});
+    snaps.push_back({opt.input, -1});  // a path: the name is used as it is
     const auto slash = opt.input.rfind('/');
     dir = slash == std::string::npos ? "." : opt.input.substr(0, slash);
     if (dir.size() >= 10 && dir.compare(dir.size() - 10, 10, "/snapshots") == 0) dir = dir.substr(0, dir.size() - 10);
@@ -93,6 +57,7 @@ PetscErrorCode postProcess(MPI_Comm comm, const PostOptions &opt, PostResult &re
     PetscCheck(stat(dir.c_str(), &st) == 0 && S_ISDIR(st.st_mode), comm, PETSC_ERR_USER_INPUT,
                "mpswedge-post %s: no such directory (give a run's -output_dir or a snapshot file)", dir.c_str());
     snaps = listSnapshots(dir);
+    for (auto &f : snaps) f.name = dir + "/snapshots/" + f.name;
     PetscCheck(!snaps.empty(), comm, PETSC_ERR_USER_INPUT,
                "mpswedge-post %s: no snapshots in %s/snapshots (run mpswedge with -output_interval or "
                "-output_interval_steps)",
@@ -116,8 +81,8 @@ PetscErrorCode postProcess(MPI_Comm comm, const PostOptions &opt, PostResult &re
     ParticleStore s;
     std::vector<double> lx, ly;
     RunState st;
-    PetscCall(readSnapshot(comm, "mpswedge-post", sn.path, s, lx, ly, info, &st));
-    n0 = latticeConstants(info.dp, info.re_density, info.re_laplacian).n0;
+    PetscCall(readSnapshot(comm, "mpswedge-post", sn.name, s, lx, ly, info, &st));
+    if (n0 == 0) n0 = latticeConstants(info.dp, info.re_density, info.re_laplacian).n0;  // same for every file
     // The force as the solver computes it: F = -sum P ds n_y over the wedge's wall particles.
     double fy = 0;
     std::vector<double> wall, fluid;  // (x, y, p) rows
@@ -130,8 +95,8 @@ PetscErrorCode postProcess(MPI_Comm comm, const PostOptions &opt, PostResult &re
     }
     PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &fy, 1, MPI_DOUBLE, MPI_SUM, comm));
     std::vector<double> walls, fluids;
-    PetscCall(gatherRows(comm, wall, walls));
-    PetscCall(gatherRows(comm, fluid, fluids));
+    PetscCall(gatherOnRoot(comm, wall, walls));
+    PetscCall(gatherOnRoot(comm, fluid, fluids));
     if (rank != 0) continue;
     const double t = st.t, V = info.velocity, b = info.deadrise * M_PI / 180, tb = std::tan(b);
     const double xc = info.wedge_x, ykeel = info.water_depth - V * t, k = reference::wagnerK(info.deadrise);

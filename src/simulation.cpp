@@ -38,10 +38,6 @@ PetscErrorCode stages(Stages **out) {
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-const char *sceneName(SceneType s) {
-  return s == SceneType::Wedge ? "wedge" : s == SceneType::Hydrostatic ? "hydrostatic" : "dambreak";
-}
-
 }  // namespace
 
 PetscErrorCode Simulation::setup() {
@@ -95,7 +91,7 @@ PetscErrorCode Simulation::setup() {
   if (p_.scene == SceneType::Wedge)
     PetscCall(PetscPrintf(comm_, "  wedge: deadrise %g deg, breadth %g m, height %g m, %s placement, t_sep %.4f s\n",
                           p_.deadrise, 2 * p_.wedgeHalfBreadth(), p_.wedgeHeightValue(),
-                          p_.placement == Placement::Lattice ? "lattice" : "conforming", p_.tSeparation()));
+                          placementName(p_.placement), p_.tSeparation()));
   PetscCall(PetscLogStagePop());
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -385,21 +381,16 @@ PetscErrorCode Simulation::decompositionSummary() {
 // Every particle's final state, in id order whatever the rank count (a debugging aid; the
 // snapshots are HDF5). Gathered on rank 0.
 PetscErrorCode Simulation::writeParticlesCsv() {
-  PetscMPIInt size, rank;
+  PetscMPIInt rank;
   constexpr int kw = 10;
   PetscFunctionBeginUser;
-  PetscCallMPI(MPI_Comm_size(comm_, &size));
   PetscCallMPI(MPI_Comm_rank(comm_, &rank));
   std::vector<double> mine;
   for (std::size_t i = 0; i < s_.owned; ++i)
     mine.insert(mine.end(), {double(s_.id[i]), double(s_.kind[i]), double(s_.body[i]), s_.x[i], s_.y[i], s_.u[i],
                              s_.v[i], s_.p[i], s_.n[i], double(s_.surface[i])});
-  int count = static_cast<int>(mine.size());
-  std::vector<int> counts(size), displs(size, 0);
-  PetscCallMPI(MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm_));
-  for (int r = 1; r < size; ++r) displs[r] = displs[r - 1] + counts[r - 1];
-  std::vector<double> all(rank == 0 ? displs[size - 1] + counts[size - 1] : 0);
-  PetscCallMPI(MPI_Gatherv(mine.data(), count, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE, 0, comm_));
+  std::vector<double> all;
+  PetscCall(gatherOnRoot(comm_, mine, all));
   std::string text = "id,kind,body,x,y,u,v,p,n,surface\n";
   if (rank == 0) {
     std::vector<std::size_t> order(all.size() / kw);
@@ -453,7 +444,7 @@ PetscErrorCode Simulation::writeSummary() {
     const double b = p_.deadrise, ts = p_.tSeparation();
     const ForceFit &f = summary_.fit;
     j.add("deadrise", b);
-    j.add("placement", std::string(p_.placement == Placement::Lattice ? "lattice" : "conforming"));
+    j.add("placement", std::string(placementName(p_.placement)));
     j.add("velocity", p_.velocity);
     j.add("t_sep", ts);
     j.addRaw("window", "[" + std::to_string(p_.window_start * ts) + ", " + std::to_string(p_.window_end * ts) + "]");

@@ -2,10 +2,13 @@
 
 #include "mpswedge/output.hpp"
 
+#include <dirent.h>
 #include <hdf5.h>
 #include <petscsf.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <cstdio>
 #include <functional>
 #include <sstream>
@@ -176,10 +179,6 @@ bool readAttr(hid_t obj, const char *name, std::string &v) {
   return true;
 }
 
-const char *sceneName(SceneType s) {
-  return s == SceneType::Wedge ? "wedge" : s == SceneType::Hydrostatic ? "hydrostatic" : "dambreak";
-}
-
 // Every parameter that defines the run, as attributes of the file's root group.
 std::vector<std::pair<const char *, double>> numericParams(const Params &p) {
   return {{"tank_length", p.tank_length}, {"tank_height", p.tank_height}, {"water_depth", p.water_depth},
@@ -277,7 +276,7 @@ PetscErrorCode writeSnapshot(MPI_Comm comm, const std::string &path, const Param
     ok = ok && writeAttr(file, "ppe_iterations_total", state.ppe_iterations_total) >= 0;
     ok = ok && writeAttr(file, "case", p.case_name) >= 0;
     ok = ok && writeAttr(file, "scene", std::string(sceneName(p.scene))) >= 0;
-    ok = ok && writeAttr(file, "placement", std::string(p.placement == Placement::Lattice ? "lattice" : "conforming")) >= 0;
+    ok = ok && writeAttr(file, "placement", std::string(placementName(p.placement))) >= 0;
     ok = ok && writeAttr(file, "wall_pressure", std::string(p.wall_pressure == WallPressure::Neumann ? "neumann" : "poisson")) >= 0;
     ok = ok && writeAttr(file, "pressure_gradient", std::string(p.pressure_gradient == GradientForm::Min ? "min" : "sum")) >= 0;
     for (const auto &kv : numericParams(p)) ok = ok && writeAttr(file, kv.first, kv.second) >= 0;
@@ -435,6 +434,29 @@ PetscErrorCode checkRestartCompatible(MPI_Comm comm, const std::string &path, co
              "-restart %s: the snapshot is of a %s scene, this run a %s scene", path.c_str(), info.scene.c_str(),
              sceneName(p.scene));
   PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+std::vector<SnapshotFile> listSnapshots(const std::string &output_dir) {
+  std::vector<SnapshotFile> out;
+  DIR *d = opendir((output_dir + "/snapshots").c_str());
+  if (!d) return out;
+  while (dirent *e = readdir(d)) {
+    long step;
+    const std::string name = e->d_name;
+    if (std::sscanf(e->d_name, "snap_%ld", &step) == 1 && name.size() > 3 && name.compare(name.size() - 3, 3, ".h5") == 0)
+      out.push_back({name, step});
+  }
+  closedir(d);
+  std::sort(out.begin(), out.end(), [](const SnapshotFile &a, const SnapshotFile &b) { return a.step < b.step; });
+  return out;
+}
+
+double snapshotTime(const std::string &path) {
+  H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+  Handle f(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+  double t = std::numeric_limits<double>::quiet_NaN();
+  if (!f.ok() || !readAttr(f, "time", t)) return std::numeric_limits<double>::quiet_NaN();
+  return t;
 }
 
 PetscErrorCode writeXdmf(MPI_Comm comm, const std::string &path, long n, const std::vector<SnapshotEntry> &series) {

@@ -43,6 +43,9 @@ class JsonObject {
   std::vector<std::pair<std::string, std::string>> items_;
 };
 
+// Concatenates every rank's values on rank 0, in rank order (other ranks get none). Collective.
+PetscErrorCode gatherOnRoot(MPI_Comm comm, const std::vector<double> &mine, std::vector<double> &all);
+
 // Writes text to path atomically (path.tmp, then rename) on rank 0.
 PetscErrorCode writeFileAtomic(MPI_Comm comm, const std::string &path, const std::string &text);
 

@@ -74,6 +74,10 @@ struct Params {
   double tSeparation() const;       // Wagner's t_sep = (B/2) / (k V)
 };
 
+// The names the options, summary.json and the snapshots use.
+const char *sceneName(SceneType s);
+const char *placementName(Placement p);
+
 // Loads -case (a name in cases/ or a path) into the options database without overriding
 // what the command line gave, then reads and checks every option. Collective.
 PetscErrorCode processOptions(MPI_Comm comm, Params &p);

@@ -52,6 +52,16 @@ PetscErrorCode readSnapshot(MPI_Comm comm, const std::string &option, const std:
 // The scene parameters a restart must keep: stops naming the first that differs.
 PetscErrorCode checkRestartCompatible(MPI_Comm comm, const std::string &path, const SnapshotInfo &info, const Params &p);
 
+// The snapshot files OUTPUT_DIR/snapshots/snap_<step>.h5 (not the .tmp of one being written),
+// by step; names relative to OUTPUT_DIR/snapshots.
+struct SnapshotFile {
+  std::string name;
+  long step;
+};
+std::vector<SnapshotFile> listSnapshots(const std::string &output_dir);
+// The time attribute of a snapshot file (serial read); NaN when it cannot be read.
+double snapshotTime(const std::string &path);
+
 // Rewrites the XDMF index of the series (rank 0, atomically): ParaView opens it directly.
 struct SnapshotEntry {
   std::string file;  // name relative to the XDMF file's directory
