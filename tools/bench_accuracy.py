@@ -19,12 +19,11 @@ import csv
 import json
 import os
 import statistics
-import subprocess
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "tools"))
-from mpslog import stage_times  # noqa: E402
+from mpslog import mpirun, run_or_exit, stage_times  # noqa: E402
 PAPER = {30: 15.40, 45: 4.17, 60: 1.17}
 EXACT = {30: 13.99, 45: 3.447, 60: 0.805}
 STAGES = ["Halo exchange", "Neighbour search", "Operators", "PPE assembly", "PPE solve"]
@@ -38,13 +37,10 @@ def one(args, b, dp, ranks, g, rep):
     if not (os.path.exists(summ) and os.path.exists(log)):
         os.makedirs(out, exist_ok=True)
         dt = 0.0002 * dp / 0.005
-        cmd = ["mpirun", "-n", str(ranks)] + (["--oversubscribe"] if ranks > os.cpu_count() else []) + \
+        cmd = mpirun(ranks) + \
               [args.exe, "-case", f"wedge{b}", "-dp", repr(dp), "-dt", repr(dt), "-t_end", "auto", "-gravity", repr(g),
                "-output_interval", "0", "-output_dir", out, "-log_view", ":" + log, "-progress_interval", "100000"] + args.extra
-        env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
-        r = subprocess.run(cmd, env=env, capture_output=True, text=True)
-        if r.returncode:
-            sys.exit(f"failed: {' '.join(cmd)}\n{r.stdout[-1500:]}{r.stderr[-1500:]}")
+        run_or_exit(cmd, 1500)
         print(f"{key}: done", flush=True)
     s = json.load(open(summ))
     return {"b": b, "dp": dp, "ranks": ranks, "g": g, "rep": rep, "wall": s["wall_seconds"], "raw": s["force_coefficient_raw"],

@@ -16,12 +16,11 @@ import csv
 import json
 import os
 import statistics
-import subprocess
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "tools"))
-from mpslog import stage_times  # noqa: E402
+from mpslog import mpirun, run_or_exit, stage_times  # noqa: E402
 STAGES = ["Setup", "Halo exchange", "Neighbour search", "Operators", "PPE assembly", "PPE solve", "Output"]
 
 
@@ -29,20 +28,14 @@ def run(args, ranks, tag):
     out = os.path.join(args.out, f"{tag}-n{ranks}")
     os.makedirs(out, exist_ok=True)
     log = os.path.join(out, "log_view.txt")
-    cmd = ["mpirun", "-n", str(ranks)]
-    if ranks > os.cpu_count():
-        cmd.append("--oversubscribe")
-    cmd += [args.exe, "-case", args.case, "-dp", str(args.dp),
+    cmd = mpirun(ranks) + [args.exe, "-case", args.case, "-dp", str(args.dp),
             "-output_dir", out, "-log_view", ":" + log, "-progress_interval", "100000",
             "-output_interval", "0", "-output_interval_steps", "0"]  # the solver alone; snapshots cost apart
     if not args.full:
         dt = args.dt
         cmd += ["-t_end", repr(args.steps * dt), "-dt", repr(dt)]
     cmd += args.extra
-    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
-    r = subprocess.run(cmd, env=env, capture_output=True, text=True)
-    if r.returncode:
-        sys.exit(f"failed: {' '.join(cmd)}\n{r.stdout[-2000:]}{r.stderr[-2000:]}")
+    run_or_exit(cmd)
     summary = json.load(open(os.path.join(out, "summary.json")))
     return {"ranks": ranks, "wall": summary["wall_seconds"], "steps": summary["steps"],
             "particles": summary["particles"], "raw": summary.get("force_coefficient_raw"),

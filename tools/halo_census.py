@@ -11,24 +11,22 @@ import argparse
 import json
 import math
 import os
-import subprocess
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "tools"))
+from mpslog import mpirun, run_or_exit  # noqa: E402
 
 
 def census(args, n):
     out = os.path.join(args.out, f"n{n}")
     if args.reuse and os.path.exists(os.path.join(out, "summary.json")):
         return json.load(open(os.path.join(out, "summary.json")))
-    cmd = ["mpirun", "--oversubscribe", "--mca", "mpi_yield_when_idle", "1", "-n", str(n),
+    cmd = mpirun(n, oversubscribe=True) + ["--mca", "mpi_yield_when_idle", "1",
            args.exe, "-case", args.case, "-dp", str(args.dp),
            "-t_end", repr(args.steps * args.dt), "-dt", repr(args.dt), "-output_dir", out,
            "-progress_interval", "100000", "-output_interval", "0"]
-    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
-    r = subprocess.run(cmd, env=env, capture_output=True, text=True)
-    if r.returncode:
-        sys.exit(f"failed: {' '.join(cmd)}\n{r.stdout[-2000:]}{r.stderr[-2000:]}")
+    run_or_exit(cmd)
     return json.load(open(os.path.join(out, "summary.json")))
 
 

@@ -1,5 +1,26 @@
-"""Shared by the tools: reading PETSc's -log_view output."""
+"""Shared by the tools: running mpswedge under mpirun, reading PETSc's -log_view output."""
+import os
 import re
+import subprocess
+import sys
+
+# Open MPI refuses root without these (containers, CI).
+ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+
+
+def mpirun(ranks, oversubscribe=None):
+    """The mpirun prefix for `ranks` ranks; oversubscribes when there are more ranks than cores."""
+    if oversubscribe is None:
+        oversubscribe = ranks > os.cpu_count()
+    return ["mpirun", "-n", str(ranks)] + (["--oversubscribe"] if oversubscribe else [])
+
+
+def run_or_exit(cmd, tail=2000):
+    """Runs a command; on failure exits naming it, with the end of its output."""
+    r = subprocess.run(cmd, env=ENV, capture_output=True, text=True)
+    if r.returncode:
+        sys.exit(f"failed: {' '.join(cmd)}\n{r.stdout[-tail:]}{r.stderr[-tail:]}")
+    return r
 
 
 def stage_times(path):

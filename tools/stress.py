@@ -21,12 +21,13 @@ import sys
 import numpy as np
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+sys.path.insert(0, os.path.join(ROOT, "tools"))
+from mpslog import ENV, mpirun  # noqa: E402
 
 
 def run(args, name, opts, ranks=1):
     out = os.path.join(args.out, name)
-    cmd = ["mpirun", "--oversubscribe", "-n", str(ranks), args.exe] + opts + ["-output_dir", out,
+    cmd = mpirun(ranks, oversubscribe=True) + [args.exe] + opts + ["-output_dir", out,
                                                                              "-progress_interval", "100000"]
     r = subprocess.run(cmd, env=ENV, capture_output=True, text=True)
     return r.returncode, r.stdout + r.stderr, out, " ".join(["mpirun -n", str(ranks), "mpswedge"] + opts)
