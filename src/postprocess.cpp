@@ -64,7 +64,6 @@ PetscErrorCode postProcess(MPI_Comm comm, const PostOptions &opt, PostResult &re
                dir.c_str(), dir.c_str());
   }
   const std::string out = dir + "/post";
-  PetscCall(makeOutputDir(comm, out));
   const auto csv_force = rank == 0 ? readForceCsv(dir + "/force.csv") : std::map<long, double>{};
 
   std::vector<double> t_s, fy_s;
@@ -162,6 +161,8 @@ PetscErrorCode postProcess(MPI_Comm comm, const PostOptions &opt, PostResult &re
     }
     wall_hist.emplace_back(t, std::move(walls));
   }
+  // Only once every snapshot has been read: a damaged file leaves no post/ behind.
+  PetscCall(makeOutputDir(comm, out));
   result.snapshots = static_cast<int>(snaps.size());
   if (rank == 0 && info.scene == "wedge" && !wall_hist.empty()) {
     // Pressure along the sides against MLM, at the snapshots nearest the wanted times.
