@@ -180,6 +180,8 @@ PetscErrorCode processOptions(MPI_Comm comm, Params &p) {
   PetscCall(PetscOptionsBool("-clamp_negative_pressure", "set negative pressures to zero after the solve", "", p.clamp_negative_pressure, &p.clamp_negative_pressure, NULL));
   PetscCall(PetscOptionsReal("-collision_distance", "collision model distance (units of dp), in [0, 1); 0: off", "", p.collision_distance, &p.collision_distance, NULL));
   PetscCall(PetscOptionsReal("-collision_restitution", "collision restitution coefficient, in [0, 1]", "", p.collision_restitution, &p.collision_restitution, NULL));
+  PetscCall(PetscOptionsReal("-shift_coefficient", "particle shifting dr = -A dp^2 grad C: A, in [0, 1]; 0: off", "", p.shift_coefficient, &p.shift_coefficient, NULL));
+  PetscCall(PetscOptionsReal("-shift_max", "largest shift per step (units of dp), in (0, 0.5]", "", p.shift_max, &p.shift_max, NULL));
   PetscCall(PetscOptionsReal("-cfl_max", "Courant number bound for -dt, in (0, 1]", "", p.cfl_max, &p.cfl_max, NULL));
   PetscCall(PetscOptionsReal("-window_start", "start of the force fit window (units of t_sep), in [0, window_end)", "", p.window_start, &p.window_start, NULL));
   PetscCall(PetscOptionsReal("-window_end", "end of the force fit window (units of t_sep), in (window_start, 1.5]", "", p.window_end, &p.window_end, NULL));
@@ -246,6 +248,10 @@ PetscErrorCode processOptions(MPI_Comm comm, Params &p) {
              "-collision_distance %g: must be in [0, 1)", p.collision_distance);
   PetscCheck(p.collision_restitution >= 0 && p.collision_restitution <= 1, comm, PETSC_ERR_USER_INPUT,
              "-collision_restitution %g: must be in [0, 1]", p.collision_restitution);
+  PetscCheck(p.shift_coefficient >= 0 && p.shift_coefficient <= 1, comm, PETSC_ERR_USER_INPUT,
+             "-shift_coefficient %g: must be in [0, 1] (0: no shifting)", p.shift_coefficient);
+  PetscCheck(p.shift_max > 0 && p.shift_max <= 0.5, comm, PETSC_ERR_USER_INPUT, "-shift_max %g: must be in (0, 0.5]",
+             p.shift_max);
   PetscCheck(p.cfl_max > 0 && p.cfl_max <= 1, comm, PETSC_ERR_USER_INPUT, "-cfl_max %g: must be in (0, 1]", p.cfl_max);
   PetscCheck(p.window_start >= 0 && p.window_start < p.window_end && p.window_end <= 1.5, comm,
              PETSC_ERR_USER_INPUT, "-window_start %g, -window_end %g: need 0 <= start < end <= 1.5",

@@ -4,6 +4,7 @@
 #include "mpswedge/operators.hpp"
 #include "mpswedge/reference.hpp"
 #include "mpswedge/scene.hpp"
+#include "mpswedge/shifting.hpp"
 
 #include <petsctime.h>
 
@@ -166,10 +167,22 @@ PetscErrorCode Simulation::step() {
 
   // The next prediction's viscous term and the momentum-exchange force read the ghosts'
   // corrected state; without either, the ghosts are rebuilt before anything reads them.
-  if (p_.nu > 0 || exchangeForceWanted()) {
+  const bool shifting = p_.shift_coefficient > 0, ghosts_read = p_.nu > 0 || exchangeForceWanted();
+  if (ghosts_read || shifting) {
     PetscCall(PetscLogStagePush(st->halo));
     PetscCall(halo_.refresh(s_, {&s_.x, &s_.y, &s_.u, &s_.v}));
     PetscCall(PetscLogStagePop());
+  }
+  if (shifting) {
+    PetscCall(PetscLogStagePush(st->operators));
+    const double largest = shiftParticles(s_, nb_, c_, global_row_, {p_.shift_coefficient, p_.shift_max}, work_a_, work_b_);
+    summary_.shift_max_observed = std::max(summary_.shift_max_observed, largest);
+    PetscCall(PetscLogStagePop());
+    if (ghosts_read) {
+      PetscCall(PetscLogStagePush(st->halo));
+      PetscCall(halo_.refresh(s_, {&s_.x, &s_.y}));
+      PetscCall(PetscLogStagePop());
+    }
   }
 
   PetscCall(PetscLogStagePush(st->output));
@@ -349,6 +362,7 @@ PetscErrorCode Simulation::finish() {
     for (std::size_t k = pb_hist_.size() * 3 / 4; k < pb_hist_.size(); ++k, ++n) sum += pb_hist_[k];
     summary_.bottom_pressure = n ? sum / n : 0;
   }
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &summary_.shift_max_observed, 1, MPI_DOUBLE, MPI_MAX, comm_));
   PetscCall(decompositionSummary());
   PetscCall(writeSummary());
   if (p_.particles_csv) PetscCall(writeParticlesCsv());
@@ -423,6 +437,7 @@ PetscErrorCode Simulation::writeSummary() {
   j.add("dt", p_.dt);
   j.add("dt_source", std::string(p_.dt_auto ? "auto: 0.8 of the CFL and viscous bound" : "given"));
   j.add("courant_max_observed", summary_.cfl_max_observed);
+  j.add("shift_max_observed", summary_.shift_max_observed);
   j.add("t_end_source", std::string(p_.t_end_auto ? "auto: 1.2 t_sep" : "given"));
   j.add("gravity", p_.gravity);
   j.add("wall_seconds", summary_.wall_seconds);

@@ -26,6 +26,7 @@ struct RunSummary {
   double bottom_pressure = 0;  // time mean over the last quarter of the run
   double front = 0;            // surge front at the end
   double cfl_max_observed = 0;  // largest fluid Courant number of the run
+  double shift_max_observed = 0;  // largest particle shift of the run (units of dp; this rank until finish)
   IdCheck ids;                 // the ids at the end against those at the start
   long particles_end = 0;
   // Decomposition, per rank: mean and max over ranks.

@@ -1,0 +1,33 @@
+// Particle shifting: after the correction, each fluid particle moves a little down the
+// gradient of the particle concentration, which keeps the particle distribution regular
+// (Xu, Stansby & Laurence 2009; Lind et al. 2012, the Fickian form dr = -D grad C). A regular
+// distribution is what keeps the MPS pressure free of the step-to-step noise that disorder
+// feeds (docs/method.md, "Particle shifting").
+#pragma once
+
+#include "mpswedge/kernel.hpp"
+#include "mpswedge/neighbours.hpp"
+#include "mpswedge/particles.hpp"
+#include "mpswedge/petsc_compat.hpp"
+
+#include <vector>
+
+namespace mpswedge {
+
+struct ShiftSettings {
+  double coefficient = 0;  // A in dr = -A l0^2 grad C; 0: no shifting
+  double max_fraction = 0.2;  // |dr| is capped at this fraction of l0
+};
+
+// grad C_i = D/n0 sum_j (r_j - r_i) / r^2 W(r) over every neighbour within re_n (walls and
+// dummies count, so the concentration is uniform against a wall). Near the free surface the
+// concentration gradient is the surface's own, so there only the part of dr tangent to the
+// surface is kept; the normal is that of the concentration at the Laplacian radius (re_lap),
+// which the surface dominates over local disorder. `global_row` (from the PPE, ghosts
+// included) tells surface particles: fluid particles without a row. Returns the largest
+// |dr| / l0 on this rank. The ghosts' positions are stale afterwards.
+double shiftParticles(ParticleStore &s, const NeighbourList &nb, const LatticeConstants &c,
+                      const std::vector<PetscInt> &global_row, const ShiftSettings &set,
+                      std::vector<double> &dx_out, std::vector<double> &dy_out);
+
+}  // namespace mpswedge

@@ -1,0 +1,73 @@
+// Particle shifting: nothing moves on a perfect lattice, a displaced particle is pushed back
+// toward its lattice site, and a surface particle moves only along the surface.
+#include "mpswedge/shifting.hpp"
+#include "test_util.hpp"
+
+#include <cmath>
+
+using namespace mpswedge;
+
+namespace {
+// Rows of the PPE as the solver would number them: -1 for surface particles.
+std::vector<PetscInt> rowsOf(const ParticleStore &s) {
+  std::vector<PetscInt> r(s.size());
+  for (std::size_t i = 0; i < s.size(); ++i) r[i] = s.surface[i] ? -1 : PetscInt(i);
+  return r;
+}
+}  // namespace
+
+TEST_CASE("shifting leaves a perfect lattice where it is", "[shifting]") {
+  const double dp = 0.02;
+  const int nx = 15, ny = 15;
+  auto s = testutil::lattice(nx, ny, dp);
+  auto at = testutil::detectAtRest(s, dp);
+  std::vector<double> dx, dy;
+  shiftParticles(s, at.nb, at.c, rowsOf(s), {0.2, 0.2}, dx, dy);
+  // Interior particles (further than re_lap from the block's edge) see a symmetric neighbourhood.
+  for (int j = 5; j < ny - 5; ++j)
+    for (int i = 5; i < nx - 5; ++i) {
+      const int k = j * nx + i;
+      CHECK(std::abs(dx[k]) < 1e-12 * dp);
+      CHECK(std::abs(dy[k]) < 1e-12 * dp);
+    }
+}
+
+TEST_CASE("shifting pushes a displaced particle back toward its lattice site", "[shifting]") {
+  const double dp = 0.02;
+  const int nx = 15, ny = 15, k = 7 * nx + 7;
+  auto s = testutil::lattice(nx, ny, dp);
+  const double x0 = s.x[k], y0 = s.y[k];
+  s.x[k] += 0.2 * dp;
+  s.y[k] -= 0.1 * dp;
+  auto at = testutil::detectAtRest(s, dp);
+  std::vector<double> dx, dy;
+  const double largest = shiftParticles(s, at.nb, at.c, rowsOf(s), {0.2, 0.2}, dx, dy);
+  // The shift points back toward the site (within 10 degrees) and moves less than the error.
+  const double ex = x0 - (s.x[k] - dx[k]), ey = y0 - (s.y[k] - dy[k]);
+  const double cosang = (dx[k] * ex + dy[k] * ey) / (std::hypot(dx[k], dy[k]) * std::hypot(ex, ey));
+  CHECK(cosang > std::cos(10 * M_PI / 180));
+  CHECK(std::hypot(dx[k], dy[k]) < std::hypot(ex, ey));
+  CHECK(std::hypot(s.x[k] - x0, s.y[k] - y0) < std::hypot(ex, ey));
+  CHECK(largest <= 0.2);
+}
+
+TEST_CASE("a surface particle is shifted mostly along the surface, and the cap holds", "[shifting]") {
+  const double dp = 0.02;
+  const int nx = 21, ny = 10, k = (ny - 1) * nx + 10;  // the middle of the top row
+  auto s = testutil::lattice(nx, ny, dp);
+  s.x[k] += 0.3 * dp;  // crowds its right-hand neighbour
+  auto at = testutil::detectAtRest(s, dp);
+  REQUIRE(s.surface[k]);
+  // Without the surface treatment (every particle given a row) the shift would pull the
+  // surface particle out of the water, along the concentration gradient.
+  std::vector<double> dx, dy, rx, ry;
+  auto t = s;
+  shiftParticles(t, at.nb, at.c, std::vector<PetscInt>(s.size(), 0), {0.2, 1.0}, rx, ry);
+  REQUIRE(ry[k] > 0);
+  shiftParticles(s, at.nb, at.c, rowsOf(s), {0.2, 0.05}, dx, dy);
+  CHECK(dx[k] < 0);                       // back toward its site, along the surface
+  // The normal comes from the neighbours at 4 dp, which the 0.3 dp disorder tilts a little:
+  // most, not all, of the motion through the surface is projected out.
+  CHECK(std::abs(dy[k]) < 0.15 * ry[k]);
+  for (std::size_t i = 0; i < s.owned; ++i) CHECK(std::hypot(dx[i], dy[i]) <= 0.05 * dp * (1 + 1e-12));
+}
