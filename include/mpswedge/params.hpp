@@ -49,7 +49,7 @@ struct Params {
   double collision_distance = 0.8, collision_restitution = 0.2;  // distance in units of dp
   double cfl_max = 0.25;
   // Particle shifting after the correction (docs/method.md): dr = -A l0^2 grad C, |dr| <= max l0.
-  double shift_coefficient = 0, shift_max = 0.2;
+  double shift_coefficient = 0.2, shift_max = 0.2;
 
   // Force fit window, in units of Wagner's t_sep.
   double window_start = 0.2, window_end = 0.9;
