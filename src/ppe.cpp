@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <utility>
 
@@ -85,40 +86,62 @@ PetscErrorCode PressureSolver::numberUnknowns(const ParticleStore &s, const Neig
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-// One CSR of the PPE rows: fluid (and Poisson wall) rows are the MPS Laplacian with radius
-// re_l and normalisation coef; Neumann wall rows always use re_n.
+// The CSR of the PPE rows, and in the same pass over the neighbours the CSR of the
+// preconditioner's matrix when there is one (`pm`: the same rows with the Laplacian of the
+// smaller radius pmat_.re_lap, which sees a subset of the neighbours). Fluid (and Poisson
+// wall) rows are the MPS Laplacian with radius c.re_lap and normalisation 2D/(n0 lambda);
+// Neumann wall rows always use re_n and are the same in both matrices.
 void PressureSolver::buildRows(const ParticleStore &s, const NeighbourList &nb, const LatticeConstants &c,
-                               double re_l, double coef, const std::vector<double> *source,
-                               const std::vector<PetscInt> &global_row, Csr &m) const {
-  const double re2 = re_l * re_l;
-  m.ia.assign(1, 0);
-  m.ja.clear();
-  m.va.clear();
-  m.rhs.clear();
-  m.ja.reserve(nb.pairs());
-  m.va.reserve(nb.pairs());
-  std::vector<std::pair<PetscInt, PetscScalar>> row;
-  // Appends the diagonal, then the row in column order (MatCreateMPIAIJWithArrays wants sorted rows).
-  auto finishRow = [&](PetscInt diag_col, double diag, double b) {
-    row.emplace_back(diag_col, diag);
-    std::sort(row.begin(), row.end());
+                               const std::vector<double> &source, const std::vector<PetscInt> &global_row,
+                               Csr &m, Csr *pm) const {
+  const double re2 = c.re_lap * c.re_lap, coef = 4.0 / (c.n0_lap * c.lambda);
+  const double rp = pm ? pmat_.re_lap : 0, rp2 = rp * rp, coef_p = pm ? 4.0 / (pmat_.n0_lap * pmat_.lambda) : 0;
+  for (Csr *x : {&m, pm}) {
+    if (!x) continue;
+    x->ia.assign(1, 0);
+    x->ja.clear();
+    x->va.clear();
+    x->rhs.clear();
+    x->ja.reserve(nb.pairs());
+    x->va.reserve(nb.pairs());
+  }
+  // One row's off-diagonal entries: column and position k in the value arrays (A's, and the
+  // preconditioner's with NaN where the neighbour is beyond its radius). Sorting the 8-byte
+  // (column, k) pairs once serves both matrices.
+  std::vector<std::pair<PetscInt, PetscInt>> row;
+  std::vector<double> va, vp;
+  // Appends the row in column order with the diagonal in its place (MatCreateMPIAIJWithArrays
+  // wants sorted rows); columns are distinct.
+  auto emit = [&](Csr &x, PetscInt diag_col, double diag, const std::vector<double> &v) {
+    bool placed = false;
     for (const auto &e : row) {
-      m.ja.push_back(e.first);
-      m.va.push_back(e.second);
+      const double val = v[e.second];
+      if (std::isnan(val)) continue;
+      if (!placed && e.first > diag_col) {
+        x.ja.push_back(diag_col);
+        x.va.push_back(diag);
+        placed = true;
+      }
+      x.ja.push_back(e.first);
+      x.va.push_back(val);
     }
-    m.ia.push_back(static_cast<PetscInt>(m.ja.size()));
-    m.rhs.push_back(b);
+    if (!placed) {
+      x.ja.push_back(diag_col);
+      x.va.push_back(diag);
+    }
+    x.ia.push_back(static_cast<PetscInt>(x.ja.size()));
   };
   for (std::size_t i = 0; i < s.owned; ++i) {
     if (global_row[i] < 0) continue;
     row.clear();
-    double diag = 0;
+    va.clear();
+    vp.clear();
+    double diag = 0, diag_p = 0, b = 0;
     if (wall_rows_ == WallPressure::Neumann && s.isWall(i)) {
       // Neumann row (after Adami, Hu & Adams 2012, for a wall at constant velocity):
       // sum_f W (P_w - P_f) = rho sum_f W g.(r_w - r_f), with W at radius re_n, scaled like
       // the Laplacian rows. Surface fluid neighbours have P_f = 0.
       const double re2n = c.re_n * c.re_n, cn = 4.0 / (c.n0_lap * c.lambda);
-      double b = 0;
       for (std::size_t k = nb.begin(i); k < nb.end(i); ++k) {
         const std::size_t j = nb.index[k];
         if (!s.isFluid(j)) continue;
@@ -126,46 +149,100 @@ void PressureSolver::buildRows(const ParticleStore &s, const NeighbourList &nb, 
         if (r2 >= re2n) continue;
         const double a = cn * kernel(std::sqrt(r2), c.re_n);
         diag += a;
-        if (global_row[j] >= 0) row.emplace_back(global_row[j], -a);
+        if (global_row[j] >= 0) {
+          row.emplace_back(global_row[j], static_cast<PetscInt>(va.size()));
+          va.push_back(-a);
+          vp.push_back(-a);
+        }
         b += a * rho_ * gravity_ * dy;  // g.(r_w - r_f) = -g (y_w - y_f) = g dy
       }
-      finishRow(global_row[i], diag, b);
-      continue;
+      diag_p = diag;
+    } else {
+      for (std::size_t k = nb.begin(i); k < nb.end(i); ++k) {
+        const std::size_t j = nb.index[k];
+        if (!s.inPressureSystem(j)) continue;
+        const double dx = s.x[j] - s.x[i], dy = s.y[j] - s.y[i], r2 = dx * dx + dy * dy;
+        if (r2 >= re2) continue;
+        const double r = std::sqrt(r2), a = coef * kernel(r, c.re_lap);
+        const double ap = r2 < rp2 ? coef_p * kernel(r, rp) : 0.0;
+        diag += a;  // surface neighbours: P_j = 0 (Dirichlet)
+        diag_p += ap;
+        if (global_row[j] >= 0) {
+          row.emplace_back(global_row[j], static_cast<PetscInt>(va.size()));
+          va.push_back(-a);
+          vp.push_back(r2 < rp2 ? -ap : std::numeric_limits<double>::quiet_NaN());
+        }
+      }
+      b = -source[i];
     }
-    for (std::size_t k = nb.begin(i); k < nb.end(i); ++k) {
-      const std::size_t j = nb.index[k];
-      if (!s.inPressureSystem(j)) continue;
-      const double dx = s.x[j] - s.x[i], dy = s.y[j] - s.y[i], r2 = dx * dx + dy * dy;
-      if (r2 >= re2) continue;
-      const double a = coef * kernel(std::sqrt(r2), re_l);
-      diag += a;  // surface neighbours: P_j = 0 (Dirichlet)
-      if (global_row[j] >= 0) row.emplace_back(global_row[j], -a);
-    }
-    finishRow(global_row[i], diag, source ? -(*source)[i] : 0.0);
+    std::sort(row.begin(), row.end());
+    emit(m, global_row[i], diag, va);
+    m.rhs.push_back(b);
+    if (pm) emit(*pm, global_row[i], diag_p, vp);
   }
+}
+
+// Splits sorted CSR rows with global columns into the diagonal block (columns of this rank's
+// rows, numbered locally) and the off-diagonal block (global columns), and makes the matrix
+// on them. `out` must outlive the matrix: PETSc does not copy the arrays.
+PetscErrorCode PressureSolver::createSplit(const Csr &m, Split &out, Mat *mat) const {
+  PetscFunctionBeginUser;
+  const PetscInt lo = first_row_, hi = first_row_ + nlocal_;
+  out.di.assign(1, 0);
+  out.oi.assign(1, 0);
+  out.dj.clear();
+  out.da.clear();
+  out.oj.clear();
+  out.oa.clear();
+  out.dj.reserve(m.ja.size());
+  out.da.reserve(m.ja.size());
+  for (std::size_t r = 0; r + 1 < m.ia.size(); ++r) {
+    for (PetscInt k = m.ia[r]; k < m.ia[r + 1]; ++k) {
+      const PetscInt col = m.ja[k];
+      if (col >= lo && col < hi) {
+        out.dj.push_back(col - lo);
+        out.da.push_back(m.va[k]);
+      } else {
+        out.oj.push_back(col);
+        out.oa.push_back(m.va[k]);
+      }
+    }
+    out.di.push_back(static_cast<PetscInt>(out.dj.size()));
+    out.oi.push_back(static_cast<PetscInt>(out.oj.size()));
+  }
+  // PETSc wants non-null arrays even for empty blocks.
+  if (out.dj.empty()) out.dj.push_back(0), out.da.push_back(0);
+  if (out.oj.empty()) out.oj.push_back(0), out.oa.push_back(0);
+  PetscCall(MatCreateMPIAIJWithSplitArrays(comm_, nlocal_, nlocal_, PETSC_DETERMINE, PETSC_DETERMINE, out.di.data(),
+                                           out.dj.data(), out.da.data(), out.oi.data(), out.oj.data(),
+                                           out.oa.data(), mat));
+  PetscFunctionReturn(PETSC_SUCCESS);
 }
 
 PetscErrorCode PressureSolver::assemble(const ParticleStore &s, const NeighbourList &nb,
                                         const LatticeConstants &c, const std::vector<double> &source,
                                         const std::vector<PetscInt> &global_row) {
   PetscFunctionBeginUser;
-  Csr a;
-  buildRows(s, nb, c, c.re_lap, 4.0 / (c.n0_lap * c.lambda), &source, global_row, a);  // 2D/(n0 lambda)
+  Csr a, pm;
+  const bool own_pmat = pmat_.re_lap > 0;
+  buildRows(s, nb, c, source, global_row, a, own_pmat ? &pm : nullptr);
+  // The number of unknowns changes as the free surface moves: drop the old operators and
+  // preconditioner data first (KSPReset keeps the KSP and PC types and their options), so
+  // that nothing refers to the split arrays below when they are refilled.
+  PetscCall(KSPReset(ksp_));
   PetscCall(MatDestroy(&A_));
   PetscCall(MatDestroy(&P_));
   PetscCall(VecDestroy(&b_));
   PetscCall(VecDestroy(&x_));
-  // The sparsity changes every step; building from CSR gives exact preallocation at once.
-  PetscCall(MatCreateMPIAIJWithArrays(comm_, nlocal_, nlocal_, PETSC_DETERMINE, PETSC_DETERMINE, a.ia.data(),
-                                      a.ja.data(), a.va.data(), &A_));
+  // The sparsity changes every step. The rows go to PETSc as its own diagonal and
+  // off-diagonal blocks, which it uses in place: no copy and no MatSetValues pass (the
+  // general CSR constructor inserted every row one by one).
+  PetscCall(createSplit(a, split_a_, &A_));
   if (wall_rows_ == WallPressure::Poisson) PetscCall(MatSetOption(A_, MAT_SYMMETRIC, PETSC_TRUE));
-  if (pmat_.re_lap > 0) {
+  if (own_pmat) {
     // The preconditioner is built from the Laplacian of a smaller radius: about a quarter of
     // the entries at 2.1 l0, so a cheaper BoomerAMG set-up, for a few more iterations.
-    Csr pm;
-    buildRows(s, nb, c, pmat_.re_lap, 4.0 / (pmat_.n0_lap * pmat_.lambda), nullptr, global_row, pm);
-    PetscCall(MatCreateMPIAIJWithArrays(comm_, nlocal_, nlocal_, PETSC_DETERMINE, PETSC_DETERMINE, pm.ia.data(),
-                                        pm.ja.data(), pm.va.data(), &P_));
+    PetscCall(createSplit(pm, split_p_, &P_));
   }
   PetscCall(MatCreateVecs(A_, &x_, &b_));
   {
@@ -183,9 +260,6 @@ PetscErrorCode PressureSolver::assemble(const ParticleStore &s, const NeighbourL
     row_.assign(global_row.begin(), global_row.begin() + static_cast<long>(s.owned));
     PetscCall(VecRestoreArray(x_, &xx));
   }
-  // The number of unknowns changes as the free surface moves: drop the old operators and
-  // preconditioner data (KSPReset keeps the KSP and PC types and their options).
-  PetscCall(KSPReset(ksp_));
   PetscCall(KSPSetOperators(ksp_, A_, P_ ? P_ : A_));
   PetscFunctionReturn(PETSC_SUCCESS);
 }

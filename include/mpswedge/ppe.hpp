@@ -64,9 +64,16 @@ class PressureSolver {
     std::vector<PetscInt> ia, ja;
     std::vector<PetscScalar> va, rhs;
   };
-  void buildRows(const ParticleStore &s, const NeighbourList &nb, const LatticeConstants &c, double re_l,
-                 double coef, const std::vector<double> *source, const std::vector<PetscInt> &global_row,
-                 Csr &m) const;
+  void buildRows(const ParticleStore &s, const NeighbourList &nb, const LatticeConstants &c,
+                 const std::vector<double> &source, const std::vector<PetscInt> &global_row, Csr &m,
+                 Csr *pm) const;
+  // The diagonal and off-diagonal blocks of a matrix, which PETSc uses in place.
+  struct Split {
+    std::vector<PetscInt> di, dj, oi, oj;
+    std::vector<PetscScalar> da, oa;
+  };
+  PetscErrorCode createSplit(const Csr &m, Split &out, Mat *mat) const;
+  Split split_a_, split_p_;
   Mat A_ = nullptr, P_ = nullptr;  // P_: the preconditioner's matrix when it is not A_
   LatticeConstants pmat_;          // its radius and constants (re_lap 0: none)
   Vec b_ = nullptr, x_ = nullptr;
