@@ -181,6 +181,7 @@ PetscErrorCode processOptions(MPI_Comm comm, Params &p) {
   PetscCall(PetscOptionsReal("-collision_distance", "collision model distance (units of dp), in [0, 1); 0: off", "", p.collision_distance, &p.collision_distance, NULL));
   PetscCall(PetscOptionsReal("-collision_restitution", "collision restitution coefficient, in [0, 1]", "", p.collision_restitution, &p.collision_restitution, NULL));
   PetscCall(PetscOptionsReal("-shift_coefficient", "particle shifting dr = -A dp^2 grad C: A, in [0, 1]; 0: off", "", p.shift_coefficient, &p.shift_coefficient, NULL));
+  PetscCall(PetscOptionsBool("-shift_velocity", "correct the velocity of a shifted particle to its new position, u += (dr.grad) u", "", p.shift_velocity, &p.shift_velocity, NULL));
   PetscCall(PetscOptionsReal("-shift_max", "largest shift per step (units of dp), in (0, 0.5]", "", p.shift_max, &p.shift_max, NULL));
   PetscCall(PetscOptionsReal("-cfl_max", "Courant number bound for -dt, in (0, 1]", "", p.cfl_max, &p.cfl_max, NULL));
   PetscCall(PetscOptionsReal("-window_start", "start of the force fit window (units of t_sep), in [0, window_end)", "", p.window_start, &p.window_start, NULL));

@@ -192,7 +192,7 @@ std::vector<std::pair<const char *, double>> numericParams(const Params &p) {
           {"surface_alpha", p.surface_alpha}, {"surface_beta", p.surface_beta},
           {"surface_beta_low", p.surface_beta_low}, {"clamp_negative_pressure", double(p.clamp_negative_pressure)},
           {"collision_distance", p.collision_distance}, {"collision_restitution", p.collision_restitution},
-          {"shift_coefficient", p.shift_coefficient}, {"shift_max", p.shift_max},
+          {"shift_coefficient", p.shift_coefficient}, {"shift_max", p.shift_max}, {"shift_velocity", double(p.shift_velocity)},
           {"window_start", p.window_start}, {"window_end", p.window_end}};
 }
 

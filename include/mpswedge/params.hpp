@@ -50,6 +50,7 @@ struct Params {
   double cfl_max = 0.25;
   // Particle shifting after the correction (docs/method.md): dr = -A l0^2 grad C, |dr| <= max l0.
   double shift_coefficient = 0.2, shift_max = 0.2;
+  PetscBool shift_velocity = PETSC_FALSE;  // carry the velocity to the shifted position (Taylor)
 
   // Force fit window, in units of Wagner's t_sep.
   double window_start = 0.2, window_end = 0.9;

@@ -17,6 +17,7 @@ namespace mpswedge {
 struct ShiftSettings {
   double coefficient = 0;  // A in dr = -A l0^2 grad C; 0: no shifting
   double max_fraction = 0.2;  // |dr| is capped at this fraction of l0
+  bool correct_velocity = false;  // u += (dr . grad) u: the velocity at the new position
 };
 
 // grad C_i = D/n0 sum_j (r_j - r_i) / r^2 W(r) over every neighbour within re_n (walls and
