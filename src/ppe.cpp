@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <numeric>
 #include <utility>
 
@@ -86,56 +85,70 @@ PetscErrorCode PressureSolver::numberUnknowns(const ParticleStore &s, const Neig
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-// The CSR of the PPE rows, and in the same pass over the neighbours the CSR of the
-// preconditioner's matrix when there is one (`pm`: the same rows with the Laplacian of the
-// smaller radius pmat_.re_lap, which sees a subset of the neighbours). Fluid (and Poisson
-// wall) rows are the MPS Laplacian with radius c.re_lap and normalisation 2D/(n0 lambda);
-// Neumann wall rows always use re_n and are the same in both matrices.
+// The PPE rows, and in the same pass over the neighbours the rows of the preconditioner's
+// matrix when there is one (`pm`: the same rows with the Laplacian of the smaller radius
+// pmat_.re_lap, which sees a subset of the neighbours), written straight into PETSc's
+// diagonal block (columns of this rank's rows, numbered locally) and off-diagonal block
+// (global columns). Fluid (and Poisson wall) rows are the MPS Laplacian with radius c.re_lap
+// and normalisation 2D/(n0 lambda); Neumann wall rows always use re_n and are the same in
+// both matrices. Needs numberUnknowns() first (first_row_, nlocal_).
 void PressureSolver::buildRows(const ParticleStore &s, const NeighbourList &nb, const LatticeConstants &c,
                                const std::vector<double> &source, const std::vector<PetscInt> &global_row,
-                               Csr &m, Csr *pm) const {
+                               Split &m, std::vector<PetscScalar> &rhs, Split *pm) const {
   const double re2 = c.re_lap * c.re_lap, coef = 4.0 / (c.n0_lap * c.lambda);
   const double rp = pm ? pmat_.re_lap : 0, rp2 = rp * rp, coef_p = pm ? 4.0 / (pmat_.n0_lap * pmat_.lambda) : 0;
-  for (Csr *x : {&m, pm}) {
+  const PetscInt lo = first_row_, hi = first_row_ + nlocal_;
+  for (Split *x : {&m, pm}) {
     if (!x) continue;
-    x->ia.assign(1, 0);
-    x->ja.clear();
-    x->va.clear();
-    x->rhs.clear();
-    x->ja.reserve(nb.pairs());
-    x->va.reserve(nb.pairs());
+    x->di.assign(1, 0);
+    x->oi.assign(1, 0);
+    x->dj.clear();
+    x->da.clear();
+    x->oj.clear();
+    x->oa.clear();
+    x->dj.reserve(nb.pairs());
+    x->da.reserve(nb.pairs());
   }
+  rhs.clear();
   // One row's off-diagonal entries: column and position k in the value arrays (A's, and the
-  // preconditioner's with NaN where the neighbour is beyond its radius). Sorting the 8-byte
-  // (column, k) pairs once serves both matrices.
+  // preconditioner's with in_p[k] telling whether the neighbour is within its radius).
+  // Sorting the 8-byte (column, k) pairs once serves both matrices.
   std::vector<std::pair<PetscInt, PetscInt>> row;
   std::vector<double> va, vp;
-  // Appends the row in column order with the diagonal in its place (MatCreateMPIAIJWithArrays
-  // wants sorted rows); columns are distinct.
-  auto emit = [&](Csr &x, PetscInt diag_col, double diag, const std::vector<double> &v) {
+  std::vector<char> in_p;
+  // Appends one entry to the block its column belongs to.
+  auto put = [lo, hi](Split &x, PetscInt col, double v) {
+    if (col >= lo && col < hi) {
+      x.dj.push_back(col - lo);
+      x.da.push_back(v);
+    } else {
+      x.oj.push_back(col);
+      x.oa.push_back(v);
+    }
+  };
+  // Appends the row in column order with the diagonal in its place (PETSc wants each block's
+  // rows sorted); columns are distinct. `keep` null: every entry.
+  auto emit = [&](Split &x, PetscInt diag_col, double diag, const std::vector<double> &v,
+                  const std::vector<char> *keep) {
     bool placed = false;
     for (const auto &e : row) {
-      const double val = v[e.second];
-      if (std::isnan(val)) continue;
+      if (keep && !(*keep)[e.second]) continue;
       if (!placed && e.first > diag_col) {
-        x.ja.push_back(diag_col);
-        x.va.push_back(diag);
+        put(x, diag_col, diag);
         placed = true;
       }
-      x.ja.push_back(e.first);
-      x.va.push_back(val);
+      put(x, e.first, v[e.second]);
     }
-    if (!placed) {
-      x.ja.push_back(diag_col);
-      x.va.push_back(diag);
-    }
-    x.ia.push_back(static_cast<PetscInt>(x.ja.size()));
+    if (!placed) put(x, diag_col, diag);
+    x.di.push_back(static_cast<PetscInt>(x.dj.size()));
+    x.oi.push_back(static_cast<PetscInt>(x.oj.size()));
   };
   for (std::size_t i = 0; i < s.owned; ++i) {
     if (global_row[i] < 0) continue;
     row.clear();
     va.clear();
     vp.clear();
+    in_p.clear();
     double diag = 0, diag_p = 0, b = 0;
     if (wall_rows_ == WallPressure::Neumann && s.isWall(i)) {
       // Neumann row (after Adami, Hu & Adams 2012, for a wall at constant velocity):
@@ -152,11 +165,12 @@ void PressureSolver::buildRows(const ParticleStore &s, const NeighbourList &nb, 
         if (global_row[j] >= 0) {
           row.emplace_back(global_row[j], static_cast<PetscInt>(va.size()));
           va.push_back(-a);
-          vp.push_back(-a);
         }
         b += a * rho_ * gravity_ * dy;  // g.(r_w - r_f) = -g (y_w - y_f) = g dy
       }
-      diag_p = diag;
+      std::sort(row.begin(), row.end());
+      emit(m, global_row[i], diag, va, nullptr);
+      if (pm) emit(*pm, global_row[i], diag, va, nullptr);  // the same row
     } else {
       for (std::size_t k = nb.begin(i); k < nb.end(i); ++k) {
         const std::size_t j = nb.index[k];
@@ -170,52 +184,28 @@ void PressureSolver::buildRows(const ParticleStore &s, const NeighbourList &nb, 
         if (global_row[j] >= 0) {
           row.emplace_back(global_row[j], static_cast<PetscInt>(va.size()));
           va.push_back(-a);
-          vp.push_back(r2 < rp2 ? -ap : std::numeric_limits<double>::quiet_NaN());
+          vp.push_back(-ap);
+          in_p.push_back(r2 < rp2);
         }
       }
       b = -source[i];
+      std::sort(row.begin(), row.end());
+      emit(m, global_row[i], diag, va, nullptr);
+      if (pm) emit(*pm, global_row[i], diag_p, vp, &in_p);
     }
-    std::sort(row.begin(), row.end());
-    emit(m, global_row[i], diag, va);
-    m.rhs.push_back(b);
-    if (pm) emit(*pm, global_row[i], diag_p, vp);
+    rhs.push_back(b);
   }
 }
 
-// Splits sorted CSR rows with global columns into the diagonal block (columns of this rank's
-// rows, numbered locally) and the off-diagonal block (global columns), and makes the matrix
-// on them. `out` must outlive the matrix: PETSc does not copy the arrays.
-PetscErrorCode PressureSolver::createSplit(const Csr &m, Split &out, Mat *mat) const {
+// The matrix on the blocks of buildRows. `m` must outlive the matrix: PETSc does not copy
+// the arrays.
+PetscErrorCode PressureSolver::createSplit(Split &m, Mat *mat) const {
   PetscFunctionBeginUser;
-  const PetscInt lo = first_row_, hi = first_row_ + nlocal_;
-  out.di.assign(1, 0);
-  out.oi.assign(1, 0);
-  out.dj.clear();
-  out.da.clear();
-  out.oj.clear();
-  out.oa.clear();
-  out.dj.reserve(m.ja.size());
-  out.da.reserve(m.ja.size());
-  for (std::size_t r = 0; r + 1 < m.ia.size(); ++r) {
-    for (PetscInt k = m.ia[r]; k < m.ia[r + 1]; ++k) {
-      const PetscInt col = m.ja[k];
-      if (col >= lo && col < hi) {
-        out.dj.push_back(col - lo);
-        out.da.push_back(m.va[k]);
-      } else {
-        out.oj.push_back(col);
-        out.oa.push_back(m.va[k]);
-      }
-    }
-    out.di.push_back(static_cast<PetscInt>(out.dj.size()));
-    out.oi.push_back(static_cast<PetscInt>(out.oj.size()));
-  }
   // PETSc wants non-null arrays even for empty blocks.
-  if (out.dj.empty()) out.dj.push_back(0), out.da.push_back(0);
-  if (out.oj.empty()) out.oj.push_back(0), out.oa.push_back(0);
-  PetscCall(MatCreateMPIAIJWithSplitArrays(comm_, nlocal_, nlocal_, PETSC_DETERMINE, PETSC_DETERMINE, out.di.data(),
-                                           out.dj.data(), out.da.data(), out.oi.data(), out.oj.data(),
-                                           out.oa.data(), mat));
+  if (m.dj.empty()) m.dj.push_back(0), m.da.push_back(0);
+  if (m.oj.empty()) m.oj.push_back(0), m.oa.push_back(0);
+  PetscCall(MatCreateMPIAIJWithSplitArrays(comm_, nlocal_, nlocal_, PETSC_DETERMINE, PETSC_DETERMINE, m.di.data(),
+                                           m.dj.data(), m.da.data(), m.oi.data(), m.oj.data(), m.oa.data(), mat));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -223,9 +213,6 @@ PetscErrorCode PressureSolver::assemble(const ParticleStore &s, const NeighbourL
                                         const LatticeConstants &c, const std::vector<double> &source,
                                         const std::vector<PetscInt> &global_row) {
   PetscFunctionBeginUser;
-  Csr a, pm;
-  const bool own_pmat = pmat_.re_lap > 0;
-  buildRows(s, nb, c, source, global_row, a, own_pmat ? &pm : nullptr);
   // The number of unknowns changes as the free surface moves: drop the old operators and
   // preconditioner data first (KSPReset keeps the KSP and PC types and their options), so
   // that nothing refers to the split arrays below when they are refilled.
@@ -234,21 +221,24 @@ PetscErrorCode PressureSolver::assemble(const ParticleStore &s, const NeighbourL
   PetscCall(MatDestroy(&P_));
   PetscCall(VecDestroy(&b_));
   PetscCall(VecDestroy(&x_));
+  const bool own_pmat = pmat_.re_lap > 0;
+  std::vector<PetscScalar> rhs;
+  buildRows(s, nb, c, source, global_row, split_a_, rhs, own_pmat ? &split_p_ : nullptr);
   // The sparsity changes every step. The rows go to PETSc as its own diagonal and
   // off-diagonal blocks, which it uses in place: no copy and no MatSetValues pass (the
   // general CSR constructor inserted every row one by one).
-  PetscCall(createSplit(a, split_a_, &A_));
+  PetscCall(createSplit(split_a_, &A_));
   if (wall_rows_ == WallPressure::Poisson) PetscCall(MatSetOption(A_, MAT_SYMMETRIC, PETSC_TRUE));
   if (own_pmat) {
     // The preconditioner is built from the Laplacian of a smaller radius: about a quarter of
     // the entries at 2.1 l0, so a cheaper BoomerAMG set-up, for a few more iterations.
-    PetscCall(createSplit(pm, split_p_, &P_));
+    PetscCall(createSplit(split_p_, &P_));
   }
   PetscCall(MatCreateVecs(A_, &x_, &b_));
   {
     PetscScalar *bb;
     PetscCall(VecGetArray(b_, &bb));
-    std::copy(a.rhs.begin(), a.rhs.end(), bb);
+    std::copy(rhs.begin(), rhs.end(), bb);
     PetscCall(VecRestoreArray(b_, &bb));
   }
   {

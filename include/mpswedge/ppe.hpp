@@ -60,20 +60,16 @@ class PressureSolver {
  private:
   MPI_Comm comm_ = MPI_COMM_NULL;
   KSP ksp_ = nullptr;
-  struct Csr {
-    std::vector<PetscInt> ia, ja;
-    std::vector<PetscScalar> va, rhs;
-  };
-  void buildRows(const ParticleStore &s, const NeighbourList &nb, const LatticeConstants &c,
-                 const std::vector<double> &source, const std::vector<PetscInt> &global_row, Csr &m,
-                 Csr *pm) const;
   // The diagonal and off-diagonal blocks of a matrix, which PETSc uses in place.
   struct Split {
     std::vector<PetscInt> di, dj, oi, oj;
     std::vector<PetscScalar> da, oa;
   };
-  PetscErrorCode createSplit(const Csr &m, Split &out, Mat *mat) const;
-  Split split_a_, split_p_;
+  void buildRows(const ParticleStore &s, const NeighbourList &nb, const LatticeConstants &c,
+                 const std::vector<double> &source, const std::vector<PetscInt> &global_row, Split &m,
+                 std::vector<PetscScalar> &rhs, Split *pm) const;
+  PetscErrorCode createSplit(Split &m, Mat *mat) const;
+  Split split_a_, split_p_;  // the blocks of A_ and P_, alive as long as they are
   Mat A_ = nullptr, P_ = nullptr;  // P_: the preconditioner's matrix when it is not A_
   LatticeConstants pmat_;          // its radius and constants (re_lap 0: none)
   Vec b_ = nullptr, x_ = nullptr;
