@@ -56,6 +56,8 @@ mpswedge_bad_input(wedge_off_water "-wedge_x 2.9 .*must lie over the water, allo
 mpswedge_bad_input(dt_unstable "-dt 0.01: unstable; allowed 0 < dt <= " -case wedge45 -dp 0.02 -dt 0.01 ${OUT})
 mpswedge_bad_input(both_sizes "give exactly one of them" -case wedge45 -wedge_breadth 0.5 -wedge_height 0.2 ${OUT})
 mpswedge_bad_input(bad_placement "placement" -case wedge45 -placement staircase ${OUT})
+mpswedge_bad_input(shift_too_strong "-shift_coefficient 2\\.?: must be in \\[0, 1\\]" -case wedge45 -shift_coefficient 2 ${OUT})
+mpswedge_bad_input(shift_cap_zero "-shift_max 0\\.?: must be in \\(0, 0\\.5\\]" -case wedge45 -shift_max 0 ${OUT})
 
 # Snapshots, restart and the post-processor, on one 2-rank run (the fixture).
 set(SNAP_DIR ${CMAKE_CURRENT_BINARY_DIR}/snapshot_checks)
