@@ -50,7 +50,7 @@ PetscErrorCode exchangeForce(MPI_Comm comm, const ParticleStore &s, const Neighb
   // within a radius): the term of <grad P>_i from w, times the particle volume l0^2.
   for (std::size_t w = 0; w < s.owned; ++w) {
     if (!s.isWall(w) || s.body[w] != static_cast<int>(Body::Wedge)) continue;
-    for (std::size_t k = nb.begin(w); k < nb.end(w); ++k) {
+    for (std::size_t k = nb.begin(w); k < nb.end(w, c.re_n); ++k) {
       const std::size_t i = nb.index[k];
       if (!s.isFluid(i)) continue;  // owned or ghost: each pair counted once, by its wall particle
       const double dx = s.x[w] - s.x[i], dy = s.y[w] - s.y[i], r2 = dx * dx + dy * dy;

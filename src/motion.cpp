@@ -41,7 +41,7 @@ std::size_t collide(ParticleStore &s, const NeighbourList &nb, const Params &p) 
   std::size_t hits = 0;
   for (std::size_t i = 0; i < s.owned; ++i) {
     if (!s.isFluid(i)) continue;
-    for (std::size_t k = nb.begin(i); k < nb.end(i); ++k) {
+    for (std::size_t k = nb.begin(i); k < nb.end(i, dcol); ++k) {
       const std::size_t j = nb.index[k];
       if (s.isDummy(j)) continue;
       const double dx = s.x[j] - s.x[i], dy = s.y[j] - s.y[i], r2 = dx * dx + dy * dy;

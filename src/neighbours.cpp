@@ -9,10 +9,12 @@ namespace mpswedge {
 // made independent of where particles sit in the store (and so of the rank count): cells
 // are aligned to the origin (cell k covers [k h, (k + 1) h)), visited row by row, and the
 // particles of a cell in id order. Owned, ghost and one-rank runs then sum identically.
-bool buildNeighbourList(const ParticleStore &s, double radius, NeighbourList &list) {
+bool buildNeighbourList(const ParticleStore &s, double radius, NeighbourList &list, double inner_radius) {
   const std::size_t n = s.size(), owned = s.owned;
   list.radius = radius;
+  list.inner_radius = inner_radius > 0 && inner_radius < radius ? inner_radius : 0;
   list.offset.assign(owned + 1, 0);
+  list.inner.assign(owned, 0);
   list.index.clear();
   if (n == 0) return true;
   const double h = radius;
@@ -47,9 +49,12 @@ bool buildNeighbourList(const ParticleStore &s, double radius, NeighbourList &li
   for (std::size_t c = 0; c < ncell; ++c)
     std::sort(sorted.begin() + start[c], sorted.begin() + start[c + 1],
               [&](std::uint32_t a, std::uint32_t b) { return s.id[a] < s.id[b]; });
-  const double r2 = radius * radius;
+  const double r2 = radius * radius, ri2 = list.inner_radius * list.inner_radius;
+  const bool split = list.inner_radius > 0;
   list.index.reserve(owned * 56);
+  std::vector<std::uint32_t> outer;  // the row's pairs beyond the inner radius, in visit order
   for (std::size_t i = 0; i < owned; ++i) {
+    outer.clear();
     const long ix = cx[i] - cxmin, iy = cy[i] - cymin;
     const double xi = s.x[i], yi = s.y[i];
     for (long jy = std::max(0L, iy - 1); jy <= std::min(ncy - 1, iy + 1); ++jy) {
@@ -59,10 +64,17 @@ bool buildNeighbourList(const ParticleStore &s, double radius, NeighbourList &li
           const std::uint32_t j = sorted[k];
           if (j == i) continue;
           const double dx = s.x[j] - xi, dy = s.y[j] - yi;
-          if (dx * dx + dy * dy < r2) list.index.push_back(j);
+          const double d2 = dx * dx + dy * dy;
+          if (d2 >= r2) continue;
+          if (split && d2 >= ri2)
+            outer.push_back(j);
+          else
+            list.index.push_back(j);
         }
       }
     }
+    list.inner[i] = list.index.size();
+    list.index.insert(list.index.end(), outer.begin(), outer.end());
     list.offset[i + 1] = list.index.size();
   }
   return true;

@@ -13,7 +13,7 @@ void numberDensity(ParticleStore &s, const NeighbourList &nb, double re) {
   const double re2 = re * re;
   for (std::size_t i = 0; i < s.owned; ++i) {
     double sum = 0;
-    for (std::size_t k = nb.begin(i); k < nb.end(i); ++k) {
+    for (std::size_t k = nb.begin(i); k < nb.end(i, re); ++k) {
       const std::size_t j = nb.index[k];
       const double dx = s.x[j] - s.x[i], dy = s.y[j] - s.y[i], r2 = dx * dx + dy * dy;
       if (r2 < re2) sum += kernel(std::sqrt(r2), re);
@@ -25,7 +25,7 @@ void numberDensity(ParticleStore &s, const NeighbourList &nb, double re) {
 double asymmetry(const ParticleStore &s, const NeighbourList &nb, std::size_t i, const LatticeConstants &c) {
   const double re2 = c.re_n * c.re_n;
   double fx = 0, fy = 0;
-  for (std::size_t k = nb.begin(i); k < nb.end(i); ++k) {
+  for (std::size_t k = nb.begin(i); k < nb.end(i, c.re_n); ++k) {
     const std::size_t j = nb.index[k];
     const double dx = s.x[i] - s.x[j], dy = s.y[i] - s.y[j], r2 = dx * dx + dy * dy;
     if (r2 >= re2 || r2 == 0) continue;
@@ -63,7 +63,7 @@ void pressureGradient(const ParticleStore &s, const NeighbourList &nb, const Lat
     double base = form == GradientForm::Sum ? P[i] : -P[i];
     if (form == GradientForm::Min) {
       double pmin = P[i];
-      for (std::size_t k = nb.begin(i); k < nb.end(i); ++k) {
+      for (std::size_t k = nb.begin(i); k < nb.end(i, c.re_n); ++k) {
         const std::size_t j = nb.index[k];
         if (s.isDummy(j)) continue;
         const double dx = s.x[j] - s.x[i], dy = s.y[j] - s.y[i];
@@ -73,7 +73,7 @@ void pressureGradient(const ParticleStore &s, const NeighbourList &nb, const Lat
     }
     // Moments sum r r^T / r^2 W / n0 for the corrective matrix (= I / d on a full lattice).
     double sx = 0, sy = 0, mxx = 0, mxy = 0, myy = 0;
-    for (std::size_t k = nb.begin(i); k < nb.end(i); ++k) {
+    for (std::size_t k = nb.begin(i); k < nb.end(i, c.re_n); ++k) {
       const std::size_t j = nb.index[k];
       if (s.isDummy(j)) continue;  // dummies carry no pressure
       const double dx = s.x[j] - s.x[i], dy = s.y[j] - s.y[i], r2 = dx * dx + dy * dy;
@@ -109,7 +109,7 @@ void laplacian(const ParticleStore &s, const NeighbourList &nb, const LatticeCon
   out.assign(s.owned, 0);
   for (std::size_t i = 0; i < s.owned; ++i) {
     double sum = 0;
-    for (std::size_t k = nb.begin(i); k < nb.end(i); ++k) {
+    for (std::size_t k = nb.begin(i); k < nb.end(i, c.re_lap); ++k) {
       const std::size_t j = nb.index[k];
       const double dx = s.x[j] - s.x[i], dy = s.y[j] - s.y[i], r2 = dx * dx + dy * dy;
       if (r2 < re2) sum += (phi[j] - phi[i]) * kernel(std::sqrt(r2), c.re_lap);
@@ -127,7 +127,7 @@ void pairDivergence(const ParticleStore &s, const NeighbourList &nb, double re, 
   out.assign(s.owned, 0);
   for (std::size_t i = 0; i < s.owned; ++i) {
     double sum = 0;
-    for (std::size_t k = nb.begin(i); k < nb.end(i); ++k) {
+    for (std::size_t k = nb.begin(i); k < nb.end(i, re); ++k) {
       const std::size_t j = nb.index[k];
       const double dx = s.x[j] - s.x[i], dy = s.y[j] - s.y[i], r2 = dx * dx + dy * dy;
       if (r2 >= re2 || r2 == 0) continue;

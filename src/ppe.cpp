@@ -20,7 +20,7 @@ namespace {
 // True when particle i (a wall) has a fluid neighbour within re_n.
 bool touchesFluid(const ParticleStore &s, const NeighbourList &nb, const LatticeConstants &c, std::size_t i) {
   const double re2 = c.re_n * c.re_n;
-  for (std::size_t k = nb.begin(i); k < nb.end(i); ++k) {
+  for (std::size_t k = nb.begin(i); k < nb.end(i, c.re_n); ++k) {
     const std::size_t j = nb.index[k];
     if (!s.isFluid(j)) continue;
     const double dx = s.x[j] - s.x[i], dy = s.y[j] - s.y[i];
@@ -154,7 +154,7 @@ void PressureSolver::buildRows(const ParticleStore &s, const NeighbourList &nb, 
       // Neumann row (after Adami, Hu & Adams 2012, for a wall at constant velocity):
       // sum_f W (P_w - P_f) = rho sum_f W g.(r_w - r_f), with W at radius re_n, scaled like
       // the Laplacian rows (coef). Surface fluid neighbours have P_f = 0.
-      for (std::size_t k = nb.begin(i); k < nb.end(i); ++k) {
+      for (std::size_t k = nb.begin(i); k < nb.end(i, c.re_n); ++k) {
         const std::size_t j = nb.index[k];
         if (!s.isFluid(j)) continue;
         const double dx = s.x[j] - s.x[i], dy = s.y[j] - s.y[i], r2 = dx * dx + dy * dy;

@@ -17,7 +17,7 @@ void concentrationGradient(const ParticleStore &s, const NeighbourList &nb, std:
                            int power, double &gx, double &gy) {
   const double re2 = re * re;
   gx = gy = 0;
-  for (std::size_t k = nb.begin(i); k < nb.end(i); ++k) {
+  for (std::size_t k = nb.begin(i); k < nb.end(i, re); ++k) {
     const std::size_t j = nb.index[k];
     const double dx = s.x[j] - s.x[i], dy = s.y[j] - s.y[i], r2 = dx * dx + dy * dy;
     if (r2 >= re2 || r2 == 0) continue;
@@ -32,7 +32,7 @@ bool nearSurface(const ParticleStore &s, const NeighbourList &nb, const LatticeC
                  const std::vector<PetscInt> &global_row, std::size_t i) {
   if (global_row[i] < 0) return true;
   const double re2 = c.re_n * c.re_n;
-  for (std::size_t k = nb.begin(i); k < nb.end(i); ++k) {
+  for (std::size_t k = nb.begin(i); k < nb.end(i, c.re_n); ++k) {
     const std::size_t j = nb.index[k];
     if (!s.isFluid(j) || global_row[j] >= 0) continue;
     const double dx = s.x[j] - s.x[i], dy = s.y[j] - s.y[i];

@@ -114,7 +114,7 @@ PetscErrorCode Simulation::exchange() {
 
 PetscErrorCode Simulation::searchNeighbours() {
   PetscFunctionBeginUser;
-  int ok = buildNeighbourList(s_, c_.re_lap, nb_);
+  int ok = buildNeighbourList(s_, c_.re_lap, nb_, c_.re_n);
   PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &ok, 1, MPI_INT, MPI_MIN, comm_));
   PetscCheck(ok, comm_, PETSC_ERR_FP,
              "step %d (t = %g s): a particle position is NaN or Inf; the run is unstable, try a smaller -dt",

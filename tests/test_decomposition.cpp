@@ -87,8 +87,8 @@ TEST_CASE("ghosts give every owned particle its one-rank neighbours, before and 
   makeScenes(sc, kWedge);
   REQUIRE(sc.halo.buildGhosts(sc.mine) == 0);
   NeighbourList nb1, nb;
-  REQUIRE(buildNeighbourList(sc.one, sc.c.re_lap, nb1));
-  REQUIRE(buildNeighbourList(sc.mine, sc.c.re_lap, nb));
+  REQUIRE(buildNeighbourList(sc.one, sc.c.re_lap, nb1, sc.c.re_n));
+  REQUIRE(buildNeighbourList(sc.mine, sc.c.re_lap, nb, sc.c.re_n));
   CHECK(globalSum((long)sc.mine.owned) == (long)sc.one.size());
   long set_diff, order_diff;
   compareNeighbours(sc.one, nb1, sc.mine, nb, set_diff, order_diff);
@@ -127,8 +127,8 @@ TEST_CASE("ghosts give every owned particle its one-rank neighbours, before and 
   CHECK(globalSum(wrong_fields) == 0);
 
   REQUIRE(sc.halo.buildGhosts(sc.mine) == 0);
-  REQUIRE(buildNeighbourList(sc.one, sc.c.re_lap, nb1));
-  REQUIRE(buildNeighbourList(sc.mine, sc.c.re_lap, nb));
+  REQUIRE(buildNeighbourList(sc.one, sc.c.re_lap, nb1, sc.c.re_n));
+  REQUIRE(buildNeighbourList(sc.mine, sc.c.re_lap, nb, sc.c.re_n));
   compareNeighbours(sc.one, nb1, sc.mine, nb, set_diff, order_diff);
   CHECK(globalSum(set_diff) == 0);
   CHECK(globalSum(order_diff) == 0);
@@ -150,8 +150,8 @@ TEST_CASE("repartitioning moves particles without losing or duplicating any", "[
   CHECK(ids.ok());
   REQUIRE(sc.halo.buildGhosts(sc.mine) == 0);
   NeighbourList nb1, nb;
-  REQUIRE(buildNeighbourList(sc.one, sc.c.re_lap, nb1));
-  REQUIRE(buildNeighbourList(sc.mine, sc.c.re_lap, nb));
+  REQUIRE(buildNeighbourList(sc.one, sc.c.re_lap, nb1, sc.c.re_n));
+  REQUIRE(buildNeighbourList(sc.mine, sc.c.re_lap, nb, sc.c.re_n));
   long set_diff, order_diff;
   compareNeighbours(sc.one, nb1, sc.mine, nb, set_diff, order_diff);
   CHECK(globalSum(set_diff) == 0);
@@ -168,8 +168,8 @@ TEST_CASE("operators and the PPE solution agree with one rank", "[decomposition]
   REQUIRE(sc.halo.migrate(sc.mine, e) == 0);
   REQUIRE(sc.halo.buildGhosts(sc.mine) == 0);
   NeighbourList nb1, nb;
-  REQUIRE(buildNeighbourList(sc.one, sc.c.re_lap, nb1));
-  REQUIRE(buildNeighbourList(sc.mine, sc.c.re_lap, nb));
+  REQUIRE(buildNeighbourList(sc.one, sc.c.re_lap, nb1, sc.c.re_n));
+  REQUIRE(buildNeighbourList(sc.mine, sc.c.re_lap, nb, sc.c.re_n));
   const auto &c = sc.c;
   auto &one = sc.one;
   auto &mine = sc.mine;

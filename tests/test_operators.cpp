@@ -50,6 +50,52 @@ TEST_CASE("cell-list neighbour search equals brute force", "[operators]") {
   CHECK_FALSE(buildNeighbourList(s, r, nb));
 }
 
+TEST_CASE("rows split at re_n: the inner part is every neighbour within re_n, and sums over it are unchanged", "[operators]") {
+  auto s = testutil::lattice(N, N, dp);
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    s.x[i] += 0.3 * dp * std::sin(12.9898 * i);
+    s.y[i] += 0.3 * dp * std::cos(78.233 * i);
+  }
+  setLinearVelocity(s);
+  const auto c = latticeConstants(dp, 2.1, 4.0);
+  NeighbourList whole, split;
+  REQUIRE(buildNeighbourList(s, c.re_lap, whole));
+  REQUIRE(buildNeighbourList(s, c.re_lap, split, c.re_n));
+  REQUIRE(split.pairs() == whole.pairs());
+  std::size_t inner_pairs = 0;
+  for (std::size_t i = 0; i < s.owned; ++i) {
+    const auto re2 = c.re_n * c.re_n;
+    auto d2 = [&](std::uint32_t j) { return (s.x[j] - s.x[i]) * (s.x[j] - s.x[i]) + (s.y[j] - s.y[i]) * (s.y[j] - s.y[i]); };
+    std::vector<std::uint32_t> in_whole;  // the unsplit row's pairs within re_n, in its order
+    for (std::size_t k = whole.begin(i); k < whole.end(i); ++k)
+      if (d2(whole.index[k]) < re2) in_whole.push_back(whole.index[k]);
+    std::vector<std::uint32_t> inner(split.index.begin() + split.begin(i), split.index.begin() + split.end(i, c.re_n));
+    REQUIRE(inner == in_whole);
+    for (std::size_t k = split.end(i, c.re_n); k < split.end(i); ++k) REQUIRE(d2(split.index[k]) >= re2);
+    inner_pairs += inner.size();
+  }
+  // About (2.1 / 4)^2 of the pairs: the part the re_n operators visit.
+  CHECK(double(inner_pairs) / split.pairs() == Approx(2.1 * 2.1 / 16).epsilon(0.15));
+  // Sums over re_n neighbours keep their order: the same bits. The Laplacian sums the row in
+  // another order: the same to round-off.
+  std::vector<double> P(s.size()), a1, a2, b1, b2, gx1, gy1, gx2, gy2, l1, l2;
+  for (std::size_t i = 0; i < s.size(); ++i) P[i] = 1e3 * std::sin(7 * s.x[i]) * std::cos(5 * s.y[i]);
+  numberDensity(s, whole, c.re_n);
+  const auto n_whole = s.n;
+  numberDensity(s, split, c.re_n);
+  CHECK(s.n == n_whole);
+  velocityDivergence(s, whole, c, a1);
+  velocityDivergence(s, split, c, a2);
+  CHECK(a1 == a2);
+  pressureGradient(s, whole, c, P, GradientForm::Min, gx1, gy1);
+  pressureGradient(s, split, c, P, GradientForm::Min, gx2, gy2);
+  CHECK(gx1 == gx2);
+  CHECK(gy1 == gy2);
+  laplacian(s, whole, c, P, l1);
+  laplacian(s, split, c, P, l2);
+  for (std::size_t i = 0; i < s.owned; ++i) REQUIRE(l2[i] == Approx(l1[i]).epsilon(1e-12).margin(1e-9));
+}
+
 TEST_CASE("number density of the lattice interior is n0", "[operators]") {
   auto s = testutil::lattice(N, N, dp);
   const auto c = latticeConstants(dp, 2.1, 4.0);

@@ -28,7 +28,7 @@ struct SceneAtRest {
 };
 inline SceneAtRest detectAtRest(mpswedge::ParticleStore &s, double dp) {
   SceneAtRest r{mpswedge::latticeConstants(dp, 2.1, 4.0), {}};
-  REQUIRE(mpswedge::buildNeighbourList(s, r.c.re_lap, r.nb));
+  REQUIRE(mpswedge::buildNeighbourList(s, r.c.re_lap, r.nb, r.c.re_n));
   mpswedge::numberDensity(s, r.nb, r.c.re_n);
   mpswedge::detectSurface(s, r.nb, r.c, {});
   return r;

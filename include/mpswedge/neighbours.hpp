@@ -1,6 +1,8 @@
 // Neighbour search by cell lists: for every owned particle, every other particle (owned or
 // ghost) within a radius, as compressed rows. One list at the largest radius serves every
-// operator; the smaller-radius operators skip pairs beyond their radius (W = 0 there).
+// operator. Each row can be split at a smaller inner radius (re_n): the neighbours within it
+// come first, so the operators of that radius visit only about a quarter of the row
+// (pi 2.1^2 of pi 4^2 lattice neighbours) instead of skipping the rest one by one.
 // Each row lists its neighbours in an order set by positions and ids alone, never by store
 // index, so sums over neighbours come out bit for bit the same on any number of ranks.
 #pragma once
@@ -14,15 +16,24 @@ namespace mpswedge {
 
 struct NeighbourList {
   double radius = 0;
+  double inner_radius = 0;          // 0: rows not split
   std::vector<std::size_t> offset;  // owned + 1 entries
+  std::vector<std::size_t> inner;   // owned entries: end of row i's part within inner_radius
   std::vector<std::uint32_t> index; // indices into the store (owned and ghost)
 
   std::size_t begin(std::size_t i) const { return offset[i]; }
   std::size_t end(std::size_t i) const { return offset[i + 1]; }
+  // End of the part of row i that holds every neighbour closer than re: the inner part when
+  // re is within the inner radius. Callers still test r < re (the inner radius may be larger).
+  std::size_t end(std::size_t i, double re) const {
+    return inner_radius > 0 && re <= inner_radius ? inner[i] : offset[i + 1];
+  }
   std::size_t pairs() const { return index.size(); }
 };
 
 // Returns false when a position is not finite (the caller reports which step broke).
-bool buildNeighbourList(const ParticleStore &s, double radius, NeighbourList &list);
+// inner_radius > 0 (and below radius) splits every row there; the pairs within it keep their
+// relative order, so sums over them are the same bit for bit as over the unsplit row.
+bool buildNeighbourList(const ParticleStore &s, double radius, NeighbourList &list, double inner_radius = 0);
 
 }  // namespace mpswedge
