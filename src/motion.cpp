@@ -10,10 +10,7 @@ void predict(ParticleStore &s, const NeighbourList &nb, const LatticeConstants &
              std::vector<double> &lap_u, std::vector<double> &lap_v) {
   const double dt = p.dt;
   const bool viscous = p.nu > 0;  // no viscosity work when nu = 0
-  if (viscous) {
-    laplacian(s, nb, c, s.u, lap_u);
-    laplacian(s, nb, c, s.v, lap_v);
-  }
+  if (viscous) velocityLaplacian(s, nb, c, lap_u, lap_v);
   const double wedge_v = p.scene == SceneType::Wedge ? -p.velocity : 0.0;
   for (std::size_t i = 0; i < s.owned; ++i) {
     if (s.isFluid(i)) {

@@ -118,6 +118,26 @@ void laplacian(const ParticleStore &s, const NeighbourList &nb, const LatticeCon
   }
 }
 
+void velocityLaplacian(const ParticleStore &s, const NeighbourList &nb, const LatticeConstants &c,
+                       std::vector<double> &lap_u, std::vector<double> &lap_v) {
+  const double re2 = c.re_lap * c.re_lap, coef = 2.0 * kDim / (c.n0_lap * c.lambda);
+  lap_u.assign(s.owned, 0);
+  lap_v.assign(s.owned, 0);
+  for (std::size_t i = 0; i < s.owned; ++i) {
+    double su = 0, sv = 0;
+    for (std::size_t k = nb.begin(i); k < nb.end(i, c.re_lap); ++k) {
+      const std::size_t j = nb.index[k];
+      const double dx = s.x[j] - s.x[i], dy = s.y[j] - s.y[i], r2 = dx * dx + dy * dy;
+      if (r2 >= re2) continue;
+      const double w = kernel(std::sqrt(r2), c.re_lap);
+      su += (s.u[j] - s.u[i]) * w;
+      sv += (s.v[j] - s.v[i]) * w;
+    }
+    lap_u[i] = coef * su;
+    lap_v[i] = coef * sv;
+  }
+}
+
 namespace {
 // coef * sum_j term((u_j - u_i).(r_j - r_i), |r_ij|^2) over the neighbours within re_n.
 template <class Term>

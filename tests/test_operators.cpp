@@ -176,6 +176,21 @@ TEST_CASE("Laplacian of a quadratic field is exact in the interior", "[operators
   laplacian(s, nb, c, phi, lap);
   for (std::size_t i = 0; i < s.owned; ++i)
     if (interior(s, i)) CHECK(lap[i] == Approx(0.0).margin(1e-9));
+  // The viscous term's two-component pass: u = phi (lap 3), v = x^2 + y^2 (lap 4), the same
+  // bits as the scalar Laplacian of each.
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const double x = s.x[i], y = s.y[i];
+    s.u[i] = 2 * x * x - 0.5 * y * y + 3 * x * y + x + 7;
+    s.v[i] = x * x + y * y;
+  }
+  std::vector<double> lu, lv, lu1, lv1;
+  velocityLaplacian(s, nb, c, lu, lv);
+  laplacian(s, nb, c, s.u, lu1);
+  laplacian(s, nb, c, s.v, lv1);
+  CHECK(lu == lu1);
+  CHECK(lv == lv1);
+  for (std::size_t i = 0; i < s.owned; ++i)
+    if (interior(s, i)) CHECK(lv[i] == Approx(4.0).epsilon(1e-9));
 }
 
 TEST_CASE("both divergences of a linear velocity field are exact in the interior", "[operators]") {

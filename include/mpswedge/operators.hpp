@@ -40,6 +40,11 @@ void pressureGradient(const ParticleStore &s, const NeighbourList &nb, const Lat
 void laplacian(const ParticleStore &s, const NeighbourList &nb, const LatticeConstants &c,
                const std::vector<double> &phi, std::vector<double> &out);
 
+// Both components of <lap u>_i in one pass (the viscous term): one kernel evaluation per pair
+// instead of two, each component summed in the order of laplacian() (the same bits).
+void velocityLaplacian(const ParticleStore &s, const NeighbourList &nb, const LatticeConstants &c,
+                       std::vector<double> &lap_u, std::vector<double> &lap_v);
+
 // <div u>_i = D/n0 sum_j (u_j - u_i).(r_j - r_i)/|r_ij|^2 W(r_ij), radius re_n, every neighbour
 // (walls and dummies move with their body).
 void velocityDivergence(const ParticleStore &s, const NeighbourList &nb, const LatticeConstants &c,
