@@ -71,8 +71,7 @@ PetscErrorCode PressureSolver::numberUnknowns(const ParticleStore &s, const Neig
   PetscFunctionBeginUser;
   global_row.assign(s.size(), -1);
   nlocal_ = 0;
-  // In the neighbour search's visiting order: see NeighbourList::order.
-  for (const std::size_t i : nb.order) {
+  for (std::size_t i = 0; i < s.owned; ++i) {
     if (!s.inPressureSystem(i) || s.surface[i]) continue;
     if (wall_rows_ == WallPressure::Neumann && s.isWall(i) && !touchesFluid(s, nb, c, i)) continue;
     global_row[i] = nlocal_++;
@@ -114,7 +113,7 @@ void PressureSolver::buildRows(const ParticleStore &s, const NeighbourList &nb, 
   // One row's off-diagonal entries: column and position k in the value arrays (A's, and the
   // preconditioner's with in_p[k] telling whether the neighbour is within its radius).
   // Sorting the 8-byte (column, k) pairs once serves both matrices.
-  std::vector<std::pair<PetscInt, PetscInt>> row, merged;
+  std::vector<std::pair<PetscInt, PetscInt>> row;
   std::vector<double> va, vp;
   std::vector<char> in_p;
   // Appends one entry to the block its column belongs to.
@@ -144,21 +143,7 @@ void PressureSolver::buildRows(const ParticleStore &s, const NeighbourList &nb, 
     x.di.push_back(static_cast<PetscInt>(x.dj.size()));
     x.oi.push_back(static_cast<PetscInt>(x.oj.size()));
   };
-  // Puts the row in column order. With the unknowns numbered in the search's visiting order,
-  // the part within re_n and the rest each come out sorted (unless the row sees ghosts of
-  // several ranks, or in another rank's order): one merge instead of a sort.
-  auto sortRow = [&](std::size_t inner) {
-    const auto mid = row.begin() + static_cast<long>(inner);
-    if (std::is_sorted(row.begin(), mid) && std::is_sorted(mid, row.end())) {
-      merged.resize(row.size());
-      std::merge(row.begin(), mid, mid, row.end(), merged.begin());
-      row.swap(merged);
-    } else {
-      std::sort(row.begin(), row.end());
-    }
-  };
-  // Rows in the order of their numbers (numberUnknowns).
-  for (const std::size_t i : nb.order) {
+  for (std::size_t i = 0; i < s.owned; ++i) {
     if (global_row[i] < 0) continue;
     row.clear();
     va.clear();
@@ -182,13 +167,11 @@ void PressureSolver::buildRows(const ParticleStore &s, const NeighbourList &nb, 
         }
         b += a * rho_ * gravity_ * dy;  // g.(r_w - r_f) = -g (y_w - y_f) = g dy
       }
-      sortRow(row.size());
+      std::sort(row.begin(), row.end());
       emit(m, global_row[i], diag, va, nullptr);
       if (pm) emit(*pm, global_row[i], diag, va, nullptr);  // the same row
     } else {
-      std::size_t inner = 0;  // entries from the part of the row within re_n
       for (std::size_t k = nb.begin(i); k < nb.end(i); ++k) {
-        if (k == nb.end(i, c.re_n)) inner = row.size();
         const std::size_t j = nb.index[k];
         if (!s.inPressureSystem(j)) continue;
         const double dx = s.x[j] - s.x[i], dy = s.y[j] - s.y[i], r2 = dx * dx + dy * dy;
@@ -204,9 +187,8 @@ void PressureSolver::buildRows(const ParticleStore &s, const NeighbourList &nb, 
           in_p.push_back(r2 < rp2);
         }
       }
-      if (nb.end(i, c.re_n) == nb.end(i)) inner = row.size();
       b = -source[i];
-      sortRow(inner);
+      std::sort(row.begin(), row.end());
       emit(m, global_row[i], diag, va, nullptr);
       if (pm) emit(*pm, global_row[i], diag_p, vp, &in_p);
     }
@@ -261,8 +243,9 @@ PetscErrorCode PressureSolver::assemble(const ParticleStore &s, const NeighbourL
   {
     PetscScalar *xx;
     PetscCall(VecGetArray(x_, &xx));
+    PetscInt r = 0;
     for (std::size_t i = 0; i < s.owned; ++i)
-      if (global_row[i] >= 0) xx[global_row[i] - first_row_] = s.p[i];
+      if (global_row[i] >= 0) xx[r++] = s.p[i];
     row_.assign(global_row.begin(), global_row.begin() + static_cast<long>(s.owned));
     PetscCall(VecRestoreArray(x_, &xx));
   }
@@ -289,7 +272,8 @@ PetscErrorCode PressureSolver::solve(ParticleStore &s, PressureSolveStats &stats
   }
   const PetscScalar *xx;
   PetscCall(VecGetArrayRead(x_, &xx));
-  for (std::size_t i = 0; i < s.owned; ++i) s.p[i] = row_[i] >= 0 ? xx[row_[i] - first_row_] : 0;
+  PetscInt r = 0;
+  for (std::size_t i = 0; i < s.owned; ++i) s.p[i] = row_[i] >= 0 ? xx[r++] : 0;
   PetscCall(VecRestoreArrayRead(x_, &xx));
   PetscFunctionReturn(PETSC_SUCCESS);
 }

@@ -20,11 +20,6 @@ struct NeighbourList {
   std::vector<std::size_t> offset;  // owned + 1 entries
   std::vector<std::size_t> inner;   // owned entries: end of row i's part within inner_radius
   std::vector<std::uint32_t> index; // indices into the store (owned and ghost)
-  // The owned particles in the search's visiting order (cells row by row, ids within a cell):
-  // unknowns numbered in this order make every row's columns come out of its neighbour loop
-  // already sorted (all but the rows that see ghosts of several ranks), and keep neighbours
-  // close in memory.
-  std::vector<std::uint32_t> order;
 
   std::size_t begin(std::size_t i) const { return offset[i]; }
   std::size_t end(std::size_t i) const { return offset[i + 1]; }
