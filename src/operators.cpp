@@ -1,6 +1,7 @@
 #include "mpswedge/operators.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace mpswedge {
@@ -103,39 +104,36 @@ void pressureGradient(const ParticleStore &s, const NeighbourList &nb, const Lat
   }
 }
 
-void laplacian(const ParticleStore &s, const NeighbourList &nb, const LatticeConstants &c,
-               const std::vector<double> &phi, std::vector<double> &out) {
+namespace {
+// The MPS Laplacian of N fields in one pass over the pairs: one kernel evaluation per pair
+// serves every field, and each field is summed in the same order whatever N.
+template <std::size_t N>
+void laplacians(const ParticleStore &s, const NeighbourList &nb, const LatticeConstants &c,
+                const std::array<const std::vector<double> *, N> &phi, const std::array<std::vector<double> *, N> &out) {
   const double re2 = c.re_lap * c.re_lap, coef = 2.0 * kDim / (c.n0_lap * c.lambda);
-  out.assign(s.owned, 0);
+  for (auto *o : out) o->assign(s.owned, 0);
   for (std::size_t i = 0; i < s.owned; ++i) {
-    double sum = 0;
-    for (std::size_t k = nb.begin(i); k < nb.end(i, c.re_lap); ++k) {
-      const std::size_t j = nb.index[k];
-      const double dx = s.x[j] - s.x[i], dy = s.y[j] - s.y[i], r2 = dx * dx + dy * dy;
-      if (r2 < re2) sum += (phi[j] - phi[i]) * kernel(std::sqrt(r2), c.re_lap);
-    }
-    out[i] = coef * sum;
-  }
-}
-
-void velocityLaplacian(const ParticleStore &s, const NeighbourList &nb, const LatticeConstants &c,
-                       std::vector<double> &lap_u, std::vector<double> &lap_v) {
-  const double re2 = c.re_lap * c.re_lap, coef = 2.0 * kDim / (c.n0_lap * c.lambda);
-  lap_u.assign(s.owned, 0);
-  lap_v.assign(s.owned, 0);
-  for (std::size_t i = 0; i < s.owned; ++i) {
-    double su = 0, sv = 0;
+    std::array<double, N> sum{};
     for (std::size_t k = nb.begin(i); k < nb.end(i, c.re_lap); ++k) {
       const std::size_t j = nb.index[k];
       const double dx = s.x[j] - s.x[i], dy = s.y[j] - s.y[i], r2 = dx * dx + dy * dy;
       if (r2 >= re2) continue;
       const double w = kernel(std::sqrt(r2), c.re_lap);
-      su += (s.u[j] - s.u[i]) * w;
-      sv += (s.v[j] - s.v[i]) * w;
+      for (std::size_t f = 0; f < N; ++f) sum[f] += ((*phi[f])[j] - (*phi[f])[i]) * w;
     }
-    lap_u[i] = coef * su;
-    lap_v[i] = coef * sv;
+    for (std::size_t f = 0; f < N; ++f) (*out[f])[i] = coef * sum[f];
   }
+}
+}  // namespace
+
+void laplacian(const ParticleStore &s, const NeighbourList &nb, const LatticeConstants &c,
+               const std::vector<double> &phi, std::vector<double> &out) {
+  laplacians<1>(s, nb, c, {&phi}, {&out});
+}
+
+void velocityLaplacian(const ParticleStore &s, const NeighbourList &nb, const LatticeConstants &c,
+                       std::vector<double> &lap_u, std::vector<double> &lap_v) {
+  laplacians<2>(s, nb, c, {&s.u, &s.v}, {&lap_u, &lap_v});
 }
 
 namespace {
