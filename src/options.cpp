@@ -181,6 +181,7 @@ PetscErrorCode processOptions(MPI_Comm comm, Params &p) {
   PetscCall(PetscOptionsEnum("-ppe_divergence", "divergence in the PPE source: standard (MPS operator) or density_rate (from Dn/Dt, Khayyer & Gotoh 2009)", "", kDivergences, divergence, &divergence, NULL));
   PetscCall(PetscOptionsReal("-ppe_gamma", "weight of the number-density source in the PPE, in [0, 1]", "", p.ppe_gamma, &p.ppe_gamma, NULL));
   PetscCall(PetscOptionsReal("-ppe_pmat_radius", "build the PPE preconditioner from the Laplacian of this radius (units of dp), 0 or in [re_density, re_laplacian]; 0: from the operator", "", p.ppe_pmat_radius, &p.ppe_pmat_radius, NULL));
+  PetscCall(PetscOptionsInt("-ppe_pc_lag", "build the PPE preconditioner every this many steps, >= 1 (1: every step; more: fixed numbering, surface rows held as identity rows, rebuilt early when particles change rank)", "", p.ppe_pc_lag, &p.ppe_pc_lag, NULL));
   PetscCall(PetscOptionsEnum("-wall_pressure", "wall-particle rows of the PPE: poisson (mixed source, as the fluid) or neumann (dP/dn = rho g.n)", "", kWallRows, wall_pressure, &wall_pressure, NULL));
   PetscCall(PetscOptionsEnum("-pressure_gradient", "pressure gradient: sum (P_j + P_i, paper eq. 4), min (P_j - P_min), diff (P_j - P_i) or corrected (P_j - P_i, corrective matrix)", "", kGradients, gradient, &gradient, NULL));
   PetscCall(PetscOptionsReal("-surface_alpha", "surface threshold on |F| in units of |F|^0, in (0, 2]", "", p.surface_alpha, &p.surface_alpha, NULL));
@@ -270,6 +271,8 @@ PetscErrorCode processOptions(MPI_Comm comm, Params &p) {
   PetscCheck(p.ppe_pmat_radius == 0 || (p.ppe_pmat_radius >= p.re_density && p.ppe_pmat_radius <= p.re_laplacian), comm,
              PETSC_ERR_USER_INPUT, "-ppe_pmat_radius %g: must be 0 or in [re_density = %g, re_laplacian = %g]",
              p.ppe_pmat_radius, p.re_density, p.re_laplacian);
+  PetscCheck(p.ppe_pc_lag >= 1, comm, PETSC_ERR_USER_INPUT,
+             "-ppe_pc_lag %d: must be >= 1 (steps between preconditioner set-ups; 1: every step)", (int)p.ppe_pc_lag);
   PetscCheck(p.repartition_imbalance >= 1, comm, PETSC_ERR_USER_INPUT,
              "-repartition_imbalance %g: must be >= 1 (max over mean of owned particles)", p.repartition_imbalance);
   PetscCheck(p.output_interval >= 0, comm, PETSC_ERR_USER_INPUT, "-output_interval %g: must be >= 0 (s; 0: no snapshots)",

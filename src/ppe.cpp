@@ -71,10 +71,18 @@ PetscErrorCode PressureSolver::numberUnknowns(const ParticleStore &s, const Neig
   PetscFunctionBeginUser;
   global_row.assign(s.size(), -1);
   nlocal_ = 0;
+  std::vector<std::int64_t> ids;  // lag_ > 1: the particles that hold rows
   for (std::size_t i = 0; i < s.owned; ++i) {
-    if (!s.inPressureSystem(i) || s.surface[i]) continue;
-    if (wall_rows_ == WallPressure::Neumann && s.isWall(i) && !touchesFluid(s, nb, c, i)) continue;
-    global_row[i] = nlocal_++;
+    if (!s.inPressureSystem(i)) continue;
+    const bool unknown =
+        !s.surface[i] && !(wall_rows_ == WallPressure::Neumann && s.isWall(i) && !touchesFluid(s, nb, c, i));
+    if (lag_ > 1) {
+      ids.push_back(s.id[i]);
+      if (unknown) global_row[i] = nlocal_;
+      ++nlocal_;  // an unknown or an identity row
+    } else if (unknown) {
+      global_row[i] = nlocal_++;
+    }
   }
   PetscCallMPI(MPI_Exscan(&nlocal_, &first_row_, 1, MPIU_INT, MPI_SUM, comm_));
   PetscMPIInt rank;
@@ -82,6 +90,14 @@ PetscErrorCode PressureSolver::numberUnknowns(const ParticleStore &s, const Neig
   if (rank == 0) first_row_ = 0;
   for (std::size_t i = 0; i < s.owned; ++i)
     if (global_row[i] >= 0) global_row[i] += first_row_;
+  if (lag_ > 1) {
+    // The last preconditioner still fits when every rank holds the same rows as when it was
+    // built (and it has served fewer than lag_ steps).
+    int same = builds_ > 0 && since_build_ < lag_ && ids == built_ids_;
+    PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &same, 1, MPI_INT, MPI_MIN, comm_));
+    same_layout_ = same;
+    if (!same) built_ids_ = std::move(ids);
+  }
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -143,14 +159,22 @@ void PressureSolver::buildRows(const ParticleStore &s, const NeighbourList &nb, 
     x.di.push_back(static_cast<PetscInt>(x.dj.size()));
     x.oi.push_back(static_cast<PetscInt>(x.oj.size()));
   };
+  // Identity rows (lag_ > 1: particles that are not unknowns this step) on the scale of an
+  // interior Laplacian row, 4/lambda, so that they weigh like the others in the residual.
+  const double unit = coef * c.n0_lap;
+  PetscInt next = lo;  // this row's global number
   for (std::size_t i = 0; i < s.owned; ++i) {
-    if (global_row[i] < 0) continue;
+    if (!hasRow(s, global_row, i)) continue;
+    const PetscInt me = next++;
     row.clear();
     va.clear();
     vp.clear();
     in_p.clear();
     double diag = 0, diag_p = 0, b = 0;
-    if (wall_rows_ == WallPressure::Neumann && s.isWall(i)) {
+    if (global_row[i] < 0) {  // P = 0
+      emit(m, me, unit, va, nullptr);
+      if (pm) emit(*pm, me, unit, va, nullptr);
+    } else if (wall_rows_ == WallPressure::Neumann && s.isWall(i)) {
       // Neumann row (after Adami, Hu & Adams 2012, for a wall at constant velocity):
       // sum_f W (P_w - P_f) = rho sum_f W g.(r_w - r_f), with W at radius re_n, scaled like
       // the Laplacian rows (coef). Surface fluid neighbours have P_f = 0.
@@ -168,8 +192,8 @@ void PressureSolver::buildRows(const ParticleStore &s, const NeighbourList &nb, 
         b += a * rho_ * gravity_ * dy;  // g.(r_w - r_f) = -g (y_w - y_f) = g dy
       }
       std::sort(row.begin(), row.end());
-      emit(m, global_row[i], diag, va, nullptr);
-      if (pm) emit(*pm, global_row[i], diag, va, nullptr);  // the same row
+      emit(m, me, diag, va, nullptr);
+      if (pm) emit(*pm, me, diag, va, nullptr);  // the same row
     } else {
       for (std::size_t k = nb.begin(i); k < nb.end(i); ++k) {
         const std::size_t j = nb.index[k];
@@ -189,8 +213,8 @@ void PressureSolver::buildRows(const ParticleStore &s, const NeighbourList &nb, 
       }
       b = -source[i];
       std::sort(row.begin(), row.end());
-      emit(m, global_row[i], diag, va, nullptr);
-      if (pm) emit(*pm, global_row[i], diag_p, vp, &in_p);
+      emit(m, me, diag, va, nullptr);
+      if (pm) emit(*pm, me, diag_p, vp, &in_p);
     }
     rhs.push_back(b);
   }
@@ -212,28 +236,48 @@ PetscErrorCode PressureSolver::assemble(const ParticleStore &s, const NeighbourL
                                         const LatticeConstants &c, const std::vector<double> &source,
                                         const std::vector<PetscInt> &global_row) {
   PetscFunctionBeginUser;
-  // The number of unknowns changes as the free surface moves: drop the old operators and
-  // preconditioner data first (KSPReset keeps the KSP and PC types and their options), so
-  // that nothing refers to the split arrays below when they are refilled.
-  PetscCall(KSPReset(ksp_));
-  PetscCall(MatDestroy(&A_));
-  PetscCall(MatDestroy(&P_));
-  PetscCall(VecDestroy(&b_));
-  PetscCall(VecDestroy(&x_));
   const bool own_pmat = pmat_.re_lap > 0;
   std::vector<PetscScalar> rhs;
-  buildRows(s, nb, c, source, global_row, split_a_, rhs, own_pmat ? &split_p_ : nullptr);
-  // The sparsity changes every step. The rows go to PETSc as its own diagonal and
-  // off-diagonal blocks, which it uses in place: no copy and no MatSetValues pass (the
-  // general CSR constructor inserted every row one by one).
-  PetscCall(createSplit(split_a_, &A_));
-  if (wall_rows_ == WallPressure::Poisson) PetscCall(MatSetOption(A_, MAT_SYMMETRIC, PETSC_TRUE));
-  if (own_pmat) {
-    // The preconditioner is built from the Laplacian of a smaller radius: about a quarter of
-    // the entries at 2.1 l0, so a cheaper BoomerAMG set-up, for a few more iterations.
-    PetscCall(createSplit(split_p_, &P_));
+  if (lag_ > 1 && same_layout_) {
+    // The preconditioner (and P_ with its arrays) serves another step: only the operator is
+    // new. It is built into the spare blocks, because the KSP still holds the old operator,
+    // which points into split_a_, until KSPSetOperators below lets it go.
+    buildRows(s, nb, c, source, global_row, spare_, rhs, nullptr);
+    PetscCall(MatDestroy(&A_));
+    PetscCall(createSplit(spare_, &A_));
+    PetscCall(KSPSetReusePreconditioner(ksp_, PETSC_TRUE));
+  } else {
+    // The number of unknowns changes as the free surface moves: drop the old operators and
+    // preconditioner data first (KSPReset keeps the KSP and PC types and their options), so
+    // that nothing refers to the split arrays below when they are refilled.
+    PetscCall(KSPReset(ksp_));
+    PetscCall(MatDestroy(&A_));
+    PetscCall(MatDestroy(&P_));
+    PetscCall(VecDestroy(&b_));
+    PetscCall(VecDestroy(&x_));
+    // The sparsity changes every step. The rows go to PETSc as its own diagonal and
+    // off-diagonal blocks, which it uses in place: no copy and no MatSetValues pass (the
+    // general CSR constructor inserted every row one by one).
+    buildRows(s, nb, c, source, global_row, split_a_, rhs, own_pmat ? &split_p_ : nullptr);
+    PetscCall(createSplit(split_a_, &A_));
+    if (own_pmat) {
+      // The preconditioner is built from the Laplacian of a smaller radius: about a quarter of
+      // the entries at 2.1 l0, so a cheaper BoomerAMG set-up, for a few more iterations.
+      PetscCall(createSplit(split_p_, &P_));
+    } else if (lag_ > 1) {
+      // This operator is the preconditioner's matrix for the next steps too: its arrays move
+      // to split_p_ (a swap of buffers, the pointers PETSc holds stay valid).
+      std::swap(split_a_, split_p_);
+      PetscCall(PetscObjectReference((PetscObject)A_));
+      P_ = A_;
+    }
+    PetscCall(MatCreateVecs(A_, &x_, &b_));
+    PetscCall(KSPSetReusePreconditioner(ksp_, PETSC_FALSE));
+    since_build_ = 0;
+    ++builds_;
   }
-  PetscCall(MatCreateVecs(A_, &x_, &b_));
+  ++since_build_;
+  if (wall_rows_ == WallPressure::Poisson) PetscCall(MatSetOption(A_, MAT_SYMMETRIC, PETSC_TRUE));
   {
     PetscScalar *bb;
     PetscCall(VecGetArray(b_, &bb));
@@ -244,12 +288,18 @@ PetscErrorCode PressureSolver::assemble(const ParticleStore &s, const NeighbourL
     PetscScalar *xx;
     PetscCall(VecGetArray(x_, &xx));
     PetscInt r = 0;
-    for (std::size_t i = 0; i < s.owned; ++i)
-      if (global_row[i] >= 0) xx[r++] = s.p[i];
+    in_vec_.assign(s.owned, 0);
+    for (std::size_t i = 0; i < s.owned; ++i) {
+      if (!hasRow(s, global_row, i)) continue;
+      in_vec_[i] = 1;
+      xx[r++] = global_row[i] >= 0 ? s.p[i] : 0;
+    }
     row_.assign(global_row.begin(), global_row.begin() + static_cast<long>(s.owned));
     PetscCall(VecRestoreArray(x_, &xx));
   }
   PetscCall(KSPSetOperators(ksp_, A_, P_ ? P_ : A_));
+  // The spare blocks now hold the arrays of the operator just released.
+  if (lag_ > 1 && same_layout_) std::swap(split_a_, spare_);
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -273,7 +323,10 @@ PetscErrorCode PressureSolver::solve(ParticleStore &s, PressureSolveStats &stats
   const PetscScalar *xx;
   PetscCall(VecGetArrayRead(x_, &xx));
   PetscInt r = 0;
-  for (std::size_t i = 0; i < s.owned; ++i) s.p[i] = row_[i] >= 0 ? xx[r++] : 0;
+  for (std::size_t i = 0; i < s.owned; ++i) {
+    const PetscScalar v = in_vec_[i] ? xx[r++] : 0;
+    s.p[i] = row_[i] >= 0 ? v : 0;  // identity rows: P = 0
+  }
   PetscCall(VecRestoreArrayRead(x_, &xx));
   PetscFunctionReturn(PETSC_SUCCESS);
 }

@@ -63,6 +63,7 @@ PetscErrorCode Simulation::setup() {
   c_ = latticeConstants(p_.dp, p_.re_density, p_.re_laplacian);
   if (p_.ppe_pmat_radius > 0 && p_.ppe_pmat_radius != p_.re_laplacian)
     ppe_.setPreconditionerRadius(p_.dp, p_.re_density, p_.ppe_pmat_radius);
+  ppe_.setPreconditionerLag(p_.ppe_pc_lag);
   // Every rank builds the whole scene (ids 0..N-1) and lays the cell grid over it; then it
   // keeps the particles of its cells, or takes its block of a snapshot's.
   buildScene(p_, s_);
@@ -458,6 +459,8 @@ PetscErrorCode Simulation::writeSummary() {
   j.add("load_imbalance", summary_.imbalance);
   j.add("repartitions", summary_.repartitions);
   j.add("ppe_iterations_mean", summary_.ppe_iterations_mean);
+  j.add("ppe_pc_lag", (long)p_.ppe_pc_lag);
+  j.add("ppe_pc_builds", ppe_.preconditionerBuilds());  // in this run (a restart counts from 0)
   if (p_.scene == SceneType::Wedge) {
     const double b = p_.deadrise, ts = p_.tSeparation();
     const ForceFit &f = summary_.fit;

@@ -38,6 +38,15 @@ add_test(NAME force_history_1_2_3_ranks
                  -case wedge45 -dp 0.02 -dt 0.0008 -t_end 0.08 -ppe_ksp_rtol 1e-12)
 set_tests_properties(force_history_1_2_3_ranks PROPERTIES ENVIRONMENT "${MPIEXEC_ENV}" PROCESSORS 2 TIMEOUT 600)
 
+# Reusing the preconditioner over steps changes the iterations, not the answer: wedge45 at
+# dp 0.02 on 2 ranks (with migrations, which force early set-ups) with a set-up every step
+# and every 4 steps, the same force history within 1e-6 relative.
+add_test(NAME force_history_pc_lag
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/compare_options.sh 1e-6 ${CMAKE_CURRENT_BINARY_DIR}/compare_pc_lag
+                 ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:mpswedge> 2 "-ppe_pc_lag 1" "-ppe_pc_lag 4"
+                 -case wedge45 -dp 0.02 -dt 0.0008 -t_end 0.08 -ppe_ksp_rtol 1e-12)
+set_tests_properties(force_history_pc_lag PROPERTIES ENVIRONMENT "${MPIEXEC_ENV}" PROCESSORS 2 TIMEOUT 600)
+
 # Bad input: the program must exit non-zero with a message naming the option and the range.
 function(mpswedge_bad_input name pattern)
   add_test(NAME bad_input_${name}
@@ -58,6 +67,7 @@ mpswedge_bad_input(both_sizes "give exactly one of them" -case wedge45 -wedge_br
 mpswedge_bad_input(bad_placement "placement" -case wedge45 -placement staircase ${OUT})
 mpswedge_bad_input(shift_too_strong "-shift_coefficient 2\\.?: must be in \\[0, 1\\]" -case wedge45 -shift_coefficient 2 ${OUT})
 mpswedge_bad_input(shift_cap_zero "-shift_max 0\\.?: must be in \\(0, 0\\.5\\]" -case wedge45 -shift_max 0 ${OUT})
+mpswedge_bad_input(pc_lag_zero "-ppe_pc_lag 0: must be >= 1" -case wedge45 -ppe_pc_lag 0 ${OUT})
 
 # Snapshots, restart and the post-processor, on one 2-rank run (the fixture).
 set(SNAP_DIR ${CMAKE_CURRENT_BINARY_DIR}/snapshot_checks)

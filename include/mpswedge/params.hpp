@@ -49,6 +49,7 @@ struct Params {
   double ppe_gamma = 0.01;
   SourceDivergence ppe_divergence = SourceDivergence::Standard;
   double ppe_pmat_radius = 2.1;  // preconditioner from the Laplacian of this radius (units of dp); 0: the operator
+  PetscInt ppe_pc_lag = 1;       // steps a BoomerAMG set-up serves (1: a new one every step)
   WallPressure wall_pressure = WallPressure::Neumann;
   GradientForm pressure_gradient = GradientForm::Min;
   double surface_alpha = 0.9, surface_beta = 0.97, surface_beta_low = 0.8;

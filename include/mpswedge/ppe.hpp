@@ -14,6 +14,7 @@
 
 #include <petscksp.h>
 
+#include <cstdint>
 #include <vector>
 
 namespace mpswedge {
@@ -55,6 +56,14 @@ class PressureSolver {
     pmat_ = re_p_factor > 0 ? latticeConstants(l0, re_n_factor, re_p_factor) : LatticeConstants{};
   }
 
+  // Builds the preconditioner every `lag` steps (1: every step). With lag > 1 every owned
+  // fluid and wall particle keeps a row, in store order, whether or not it is an unknown this
+  // step (surface and dry Neumann wall particles hold identity rows, P = 0), so that the
+  // matrix keeps its size and numbering while the same particles stay on the same ranks; a
+  // migration anywhere forces an early rebuild.
+  void setPreconditionerLag(PetscInt lag) { lag_ = lag > 1 ? lag : 1; }
+  // Preconditioner set-ups so far.
+  long preconditionerBuilds() const { return builds_; }
   KSP ksp() const { return ksp_; }
 
  private:
@@ -70,11 +79,21 @@ class PressureSolver {
                  std::vector<PetscScalar> &rhs, Split *pm) const;
   PetscErrorCode createSplit(Split &m, Mat *mat) const;
   Split split_a_, split_p_;  // the blocks of A_ and P_, alive as long as they are
+  Split spare_;              // lag_ > 1: the next operator's blocks while the KSP holds A_
   Mat A_ = nullptr, P_ = nullptr;  // P_: the preconditioner's matrix when it is not A_
   LatticeConstants pmat_;          // its radius and constants (re_lap 0: none)
   Vec b_ = nullptr, x_ = nullptr;
   PetscInt first_row_ = 0;
   std::vector<PetscInt> row_;  // global row of each owned particle in the last assembly, -1: none
+  std::vector<char> in_vec_;   // owned particle has an entry in x_ and b_ (an unknown or an identity row)
+  PetscInt lag_ = 1, since_build_ = 0;
+  long builds_ = 0;
+  bool same_layout_ = false;        // numberUnknowns: same rows on every rank as at the last build
+  std::vector<std::int64_t> built_ids_;  // ids of the rows at the last build (lag_ > 1)
+  // True when owned particle i has a row (lag_ > 1: every fluid and wall particle).
+  bool hasRow(const ParticleStore &s, const std::vector<PetscInt> &global_row, std::size_t i) const {
+    return lag_ > 1 ? s.inPressureSystem(i) : global_row[i] >= 0;
+  }
   WallPressure wall_rows_ = WallPressure::Poisson;
   double rho_ = 1000, gravity_ = 0;
   PetscInt nlocal_ = 0;
