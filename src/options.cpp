@@ -20,6 +20,11 @@ namespace mpswedge {
 namespace {
 
 std::map<std::string, std::string> g_case_keys;  // key -> case file it came from
+// The case file's own dp and dt (empty: not in the file), and whether the command line gave them.
+struct CaseStep {
+  std::string dp, dt;
+  bool dp_given = false, dt_given = false;
+} g_case_step;
 
 bool fileExists(const std::string &path) {
   struct stat st;
@@ -67,6 +72,7 @@ PetscErrorCode loadCaseFile(MPI_Comm comm, Params &p) {
   PetscCheck(in.good(), comm, PETSC_ERR_FILE_OPEN, "-case %s: cannot read %s", name, path.c_str());
   std::string line;
   int lineno = 0;
+  g_case_step = CaseStep{};
   std::set<std::string> skip;
   for (const auto &group : kExclusiveGroups) {
     for (const auto &k : group) {
@@ -90,6 +96,8 @@ PetscErrorCode loadCaseFile(MPI_Comm comm, Params &p) {
     PetscCall(PetscOptionsHasName(NULL, NULL, opt.c_str(), &set));
     if (!set) PetscCall(PetscOptionsSetValue(NULL, opt.c_str(), value.c_str()));
     g_case_keys[key] = path;
+    if (key == "dp") g_case_step.dp = value, g_case_step.dp_given = set;
+    if (key == "dt") g_case_step.dt = value, g_case_step.dt_given = set;
   }
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -163,7 +171,7 @@ PetscErrorCode processOptions(MPI_Comm comm, Params &p) {
     // Numbers or "auto": read as strings, checked below.
     std::snprintf(dt_text, sizeof(dt_text), "%g", p.dt);
     std::snprintf(t_end_text, sizeof(t_end_text), "%g", p.t_end);
-    PetscCall(PetscOptionsString("-dt", "time step (s), 0 < dt <= stability bound; auto: 0.8 of the bound", "", dt_text, dt_text, sizeof(dt_text), NULL));
+    PetscCall(PetscOptionsString("-dt", "time step (s), 0 < dt <= stability bound; auto: 0.8 of the bound; not given while -dp is: the case's dt times dp / (the case's dp)", "", dt_text, dt_text, sizeof(dt_text), NULL));
     PetscCall(PetscOptionsString("-t_end", "physical time to simulate (s), > 0; auto (wedges): 1.2 t_sep", "", t_end_text, t_end_text, sizeof(t_end_text), NULL));
   }
   PetscCall(PetscOptionsReal("-initial_jitter", "random displacement of the water particles at t = 0 (units of dp), in [0, 0.25]", "", p.initial_jitter, &p.initial_jitter, NULL));
@@ -224,6 +232,21 @@ PetscErrorCode processOptions(MPI_Comm comm, Params &p) {
   PetscCheck(!p.t_end_auto || p.scene == SceneType::Wedge, comm, PETSC_ERR_USER_INPUT,
              "-t_end auto: only for wedge scenes (1.2 t_sep); give a time in seconds");
   if (p.t_end_auto) p.t_end = 1;  // set once the wedge is known, below
+  {
+    // A case file's dt goes with its dp: -dp alone keeps the case's dt/dp, the Courant number
+    // (the coefficient depends on dt/dp, not on dt alone: method.md, "The time step at fixed
+    // dp"). -dt on the command line wins.
+    double case_dp, case_dt;
+    const CaseStep &cs = g_case_step;
+    if (!p.dt_auto && cs.dp_given && !cs.dt_given && parseNumber(cs.dp.c_str(), case_dp) &&
+        parseNumber(cs.dt.c_str(), case_dt) && case_dp > 0 && p.dp > 0 && p.dp != case_dp) {
+      // To 12 digits, so that 0.0002 s scaled from dp 0.005 to 0.01 is 0.0004 as if typed.
+      char buf[32];
+      std::snprintf(buf, sizeof(buf), "%.12g", case_dt * p.dp / case_dp);
+      p.dt = std::strtod(buf, nullptr);
+      p.dt_scaled_from = {case_dt, case_dp};
+    }
+  }
 
   // Ranges: every message names the option and what is allowed.
   PetscCheck(p.dp > 0, comm, PETSC_ERR_USER_INPUT, "-dp %g: the particle spacing must be > 0", p.dp);

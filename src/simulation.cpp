@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 namespace mpswedge {
@@ -90,6 +91,9 @@ PetscErrorCode Simulation::setup() {
                         "  n0 %.6f, lambda/dp^2 %.6f, |F|0 %.6f\n",
                         p_.case_name.c_str(), sceneName(p_.scene), summary_.particles, (int)size, p_.dp, p_.dt,
                         (int)nsteps_, p_.t_end, c_.n0, c_.lambda / (p_.dp * p_.dp), c_.f0));
+  if (p_.dt_scaled_from.second > 0)
+    PetscCall(PetscPrintf(comm_, "  dt: the case's %g s at dp %g m, scaled with -dp to keep dt/dp (give -dt to fix it)\n",
+                          p_.dt_scaled_from.first, p_.dt_scaled_from.second));
   if (p_.scene == SceneType::Wedge)
     PetscCall(PetscPrintf(comm_, "  wedge: deadrise %g deg, breadth %g m, height %g m, %s placement, t_sep %.4f s\n",
                           p_.deadrise, 2 * p_.wedgeHalfBreadth(), p_.wedgeHeightValue(),
@@ -439,7 +443,16 @@ PetscErrorCode Simulation::writeSummary() {
   j.add("t_end", t_);
   j.add("dp", p_.dp);
   j.add("dt", p_.dt);
-  j.add("dt_source", std::string(p_.dt_auto ? "auto: 0.8 of the CFL and viscous bound" : "given"));
+  {
+    std::string src = p_.dt_auto ? "auto: 0.8 of the CFL and viscous bound" : "given";
+    if (p_.dt_scaled_from.second > 0) {
+      char buf[160];
+      std::snprintf(buf, sizeof(buf), "the case's %g s at dp %g m, scaled with -dp", p_.dt_scaled_from.first,
+                    p_.dt_scaled_from.second);
+      src = buf;
+    }
+    j.add("dt_source", src);
+  }
   j.add("courant_max_observed", summary_.cfl_max_observed);
   j.add("shift_max_observed", summary_.shift_max_observed);
   j.add("t_end_source", std::string(p_.t_end_auto ? "auto: 1.2 t_sep" : "given"));

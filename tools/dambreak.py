@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """The dam break against Martin & Moyce (1952): surge front Z = x/a against T = t sqrt(2g/a).
 
-Runs `mpirun -n R mpswedge -case dambreak -dp DP` for each dp (or reuses OUT/dp<DP> when it
+Runs `mpirun -n R mpswedge -case dambreak -dp DP -dt DT` for each dp (or reuses OUT/dp<DP> when it
 holds a finished run and --reuse is given), takes the front from force.csv (the largest x of
 the water, plus dp/2: particles stand dp/2 inside the geometric surface, so that Z = 1 at
 t = 0) and compares it, interpolated in time, with the measured points of
@@ -37,7 +37,7 @@ def run(args, dp):
     done = os.path.exists(os.path.join(out, "summary.json"))
     if not (args.reuse and done):
         os.makedirs(out, exist_ok=True)
-        run_or_exit(mpirun(args.ranks) + [args.exe, "-case", "dambreak", "-dp", str(dp), "-output_dir", out,
+        run_or_exit(mpirun(args.ranks) + [args.exe, "-case", "dambreak", "-dp", str(dp), "-dt", str(args.dt), "-output_dir", out,
                                           "-output_interval", "0", "-progress_interval", "100000"] + args.extra)
     s = json.load(open(os.path.join(out, "summary.json")))
     t, front = [], []
@@ -52,6 +52,8 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--dp", type=float, nargs="+", default=[0.008, 0.004])
     ap.add_argument("--ranks", type=int, default=2)
+    ap.add_argument("--dt", type=float, default=0.0002,
+                    help="time step at every dp (s); the documented runs kept the case's 0.0002 s")
     ap.add_argument("--a", type=float, default=0.146, help="column width of the case (m)")
     ap.add_argument("--tank_length", type=float, default=0.584, help="tank length of the case (m)")
     ap.add_argument("--reuse", action="store_true", help="reuse finished runs in OUT")

@@ -6,6 +6,7 @@
 #include "mpswedge/petsc_compat.hpp"
 
 #include <string>
+#include <utility>
 
 namespace mpswedge {
 
@@ -35,6 +36,8 @@ struct Params {
   // Discretisation.
   double dp = 0.005, dt = 0.0002, t_end = 0.15;
   bool dt_auto = false, t_end_auto = false;  // -dt auto, -t_end auto: derived in processOptions
+  // -dp without -dt: dt is the case file's (dt, dp) pair scaled to this dp; {0, 0}: not scaled.
+  std::pair<double, double> dt_scaled_from{0, 0};
   double re_density = 2.1, re_laplacian = 4.0;  // in units of dp
   double initial_jitter = 0;  // random displacement of the water particles at t = 0, units of dp
 
