@@ -16,10 +16,20 @@ def mpirun(ranks, oversubscribe=None):
 
 
 def run_or_exit(cmd, tail=2000):
-    """Runs a command; on failure exits naming it, with the end of its output."""
+    """Runs a command; on failure exits naming it, with its error message and the end of its output.
+
+    The whole output is also kept in run.log in the command's -output_dir (when it has one), so
+    that a long run that fails keeps the cause: PETSc prints it first, then the options.
+    """
     r = subprocess.run(cmd, env=ENV, capture_output=True, text=True)
+    if "-output_dir" in cmd:
+        out = cmd[cmd.index("-output_dir") + 1]
+        if os.path.isdir(out):
+            with open(os.path.join(out, "run.log"), "w") as f:
+                f.write(r.stdout + r.stderr)
     if r.returncode:
-        sys.exit(f"failed: {' '.join(cmd)}\n{r.stdout[-tail:]}{r.stderr[-tail:]}")
+        cause = [l for l in r.stderr.splitlines() if "PETSC ERROR" in l][:8]
+        sys.exit(f"failed: {' '.join(cmd)}\n" + "\n".join(cause) + f"\n...\n{r.stdout[-tail:]}{r.stderr[-tail:]}")
     return r
 
 
