@@ -73,7 +73,15 @@ PetscErrorCode loadCaseFile(MPI_Comm comm, Params &p) {
   std::string line;
   int lineno = 0;
   g_case_step = CaseStep{};
-  std::set<std::string> skip;
+  {
+    // Whether the command line gives dp and dt, asked before the file adds its own values.
+    PetscBool set;
+    PetscCall(PetscOptionsHasName(NULL, NULL, "-dp", &set));
+    g_case_step.dp_given = set;
+    PetscCall(PetscOptionsHasName(NULL, NULL, "-dt", &set));
+    g_case_step.dt_given = set;
+  }
+  std::set<std::string> skip, seen;
   for (const auto &group : kExclusiveGroups) {
     for (const auto &k : group) {
       PetscBool set;
@@ -90,14 +98,16 @@ PetscErrorCode loadCaseFile(MPI_Comm comm, Params &p) {
     if (!(ls >> key)) continue;
     PetscCheck(static_cast<bool>(ls >> value) && !(ls >> extra), comm, PETSC_ERR_USER_INPUT,
                "%s:%d: expected 'key value', got '%s'", path.c_str(), lineno, line.c_str());
+    PetscCheck(seen.insert(key).second, comm, PETSC_ERR_USER_INPUT, "%s:%d: '%s' is set twice in the case file",
+               path.c_str(), lineno, key.c_str());
     if (skip.count(key)) continue;
     const std::string opt = "-" + key;
     PetscBool set;
     PetscCall(PetscOptionsHasName(NULL, NULL, opt.c_str(), &set));
     if (!set) PetscCall(PetscOptionsSetValue(NULL, opt.c_str(), value.c_str()));
     g_case_keys[key] = path;
-    if (key == "dp") g_case_step.dp = value, g_case_step.dp_given = set;
-    if (key == "dt") g_case_step.dt = value, g_case_step.dt_given = set;
+    if (key == "dp") g_case_step.dp = value;
+    if (key == "dt") g_case_step.dt = value;
   }
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -143,6 +153,8 @@ bool parseNumber(const char *text, double &v) {
 PetscErrorCode processOptions(MPI_Comm comm, Params &p) {
   PetscBool help = PETSC_FALSE;
   PetscFunctionBeginUser;
+  p.dt_scaled_from = {0, 0};
+  g_case_step = CaseStep{};
   PetscCall(PetscOptionsHasHelp(NULL, &help));
   {
     PetscBool has_case;

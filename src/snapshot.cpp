@@ -324,7 +324,7 @@ PetscErrorCode readSnapshot(MPI_Comm comm, const std::string &option, const std:
   info = SnapshotInfo{};
   info.particles = n;
   bool attrs = readAttr(file, "case", info.case_name) && readAttr(file, "scene", info.scene) &&
-               readAttr(file, "placement", info.placement) && readAttr(file, "dp", info.dp) &&
+               readAttr(file, "placement", info.placement) && readAttr(file, "dp", info.dp) && readAttr(file, "dt", info.dt) &&
                readAttr(file, "rho", info.rho) && readAttr(file, "velocity", info.velocity) &&
                readAttr(file, "deadrise", info.deadrise) && readAttr(file, "wedge_half_breadth", info.half_breadth) &&
                readAttr(file, "wedge_height", info.wedge_height) && readAttr(file, "wedge_x", info.wedge_x) &&
@@ -420,6 +420,7 @@ PetscErrorCode checkRestartCompatible(MPI_Comm comm, const std::string &path, co
     const char *name;
     double file, run;
   } keep[] = {{"dp", info.dp, p.dp},
+              {"dt", info.dt, p.dt},  // steps are numbered in units of dt: t = step dt
               {"re_density", info.re_density, p.re_density},
               {"re_laplacian", info.re_laplacian, p.re_laplacian},
               {"water_depth", info.water_depth, p.water_depth},

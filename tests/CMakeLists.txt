@@ -68,6 +68,7 @@ mpswedge_bad_input(bad_placement "placement" -case wedge45 -placement staircase 
 mpswedge_bad_input(shift_too_strong "-shift_coefficient 2\\.?: must be in \\[0, 1\\]" -case wedge45 -shift_coefficient 2 ${OUT})
 mpswedge_bad_input(shift_cap_zero "-shift_max 0\\.?: must be in \\(0, 0\\.5\\]" -case wedge45 -shift_max 0 ${OUT})
 mpswedge_bad_input(pc_lag_zero "-ppe_pc_lag 0: must be >= 1" -case wedge45 -ppe_pc_lag 0 ${OUT})
+mpswedge_bad_input(pc_lag_preonly "-ppe_pc_lag 2 with -ppe_ksp_type preonly" -case wedge45 -ppe_pc_lag 2 -ppe_ksp_type preonly ${OUT})
 
 # Snapshots, restart and the post-processor, on one 2-rank run (the fixture).
 set(SNAP_DIR ${CMAKE_CURRENT_BINARY_DIR}/snapshot_checks)

@@ -1,6 +1,7 @@
 // Scene geometry: the tank's layers, the wedge's two placements (the conforming one exactly
 // on offset lines with even spacing, eq. 11), unique ids, nothing overlapping the water.
 #include "mpswedge/scene.hpp"
+#include "test_util.hpp"
 
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -101,4 +102,28 @@ TEST_CASE("lattice wedge: background-lattice points in the band below the outlin
   double ymin = 1e9;
   for (double y : s.y) ymin = std::min(ymin, y);
   CHECK(ymin - (p.water_depth - 0.5 * p.dp) >= p.dp - 1e-12);
+}
+
+// A case file's dt goes with its dp: -dp alone keeps the case's dt/dp; -dt wins; the case's
+// own dp keeps its dt.
+TEST_CASE("case time step follows -dp unless -dt is given", "[scene]") {
+  struct Expect {
+    const char *opts;
+    double dt;
+    bool scaled;
+  } cases[] = {{"-case wedge45", 0.0002, false},
+               {"-case wedge45 -dp 0.01", 0.0004, true},
+               {"-case wedge45 -dp 0.0025", 0.0001, true},
+               {"-case wedge45 -dp 0.01 -dt 0.0003", 0.0003, false},
+               {"-case wedge45 -dp 0.005", 0.0002, false},
+               {"-case hydrostatic -dp 0.04", 0.002, true}};
+  for (const auto &e : cases) {
+    INFO(e.opts);
+    testutil::setOptions(e.opts);
+    mpswedge::Params p;
+    REQUIRE(mpswedge::processOptions(PETSC_COMM_WORLD, p) == 0);
+    CHECK(p.dt == e.dt);  // exactly: the scaled step is rounded to 12 digits, as if typed
+    CHECK((p.dt_scaled_from.second > 0) == e.scaled);
+  }
+  PetscOptionsClear(NULL);
 }

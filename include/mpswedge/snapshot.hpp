@@ -33,7 +33,7 @@ struct RunState {
 struct SnapshotInfo {
   long particles = 0;
   std::string case_name, scene, placement;
-  double dp = 0, rho = 0, velocity = 0, deadrise = 0, half_breadth = 0, wedge_height = 0, wedge_x = 0,
+  double dp = 0, dt = 0, rho = 0, velocity = 0, deadrise = 0, half_breadth = 0, wedge_height = 0, wedge_x = 0,
          water_depth = 0, gravity = 0, re_density = 0, re_laplacian = 0, t_sep = 0, tank_length = 0;
 };
 
