@@ -72,7 +72,6 @@ PetscErrorCode loadCaseFile(MPI_Comm comm, Params &p) {
   PetscCheck(in.good(), comm, PETSC_ERR_FILE_OPEN, "-case %s: cannot read %s", name, path.c_str());
   std::string line;
   int lineno = 0;
-  g_case_step = CaseStep{};
   {
     // Whether the command line gives dp and dt, asked before the file adds its own values.
     PetscBool set;

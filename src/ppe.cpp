@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <numeric>
 #include <utility>
 
@@ -63,6 +64,22 @@ PetscErrorCode PressureSolver::setup(MPI_Comm comm, WallPressure wall_rows, doub
     if (!set) PetscCall(PetscOptionsSetValue(NULL, o[0], o[1]));
   }
   PetscCall(KSPSetFromOptions(ksp_));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode PressureSolver::setPreconditionerLag(PetscInt lag) {
+  PetscFunctionBeginUser;
+  lag_ = lag > 1 ? lag : 1;
+  if (lag_ > 1) {
+    // A reused preconditioner is only an approximation of the new operator: a Krylov method
+    // must correct it. With preonly the solve would return the old system's answer.
+    KSPType type;
+    PetscCall(KSPGetType(ksp_, &type));
+    PetscCheck(std::strcmp(type, KSPPREONLY) != 0, comm_, PETSC_ERR_USER_INPUT,
+               "-ppe_pc_lag %d with -ppe_ksp_type preonly: a reused preconditioner needs a Krylov method "
+               "(cg, gmres, ...); use -ppe_pc_lag 1 with preonly",
+               (int)lag_);
+  }
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -288,12 +305,8 @@ PetscErrorCode PressureSolver::assemble(const ParticleStore &s, const NeighbourL
     PetscScalar *xx;
     PetscCall(VecGetArray(x_, &xx));
     PetscInt r = 0;
-    in_vec_.assign(s.owned, 0);
-    for (std::size_t i = 0; i < s.owned; ++i) {
-      if (!hasRow(s, global_row, i)) continue;
-      in_vec_[i] = 1;
-      xx[r++] = global_row[i] >= 0 ? s.p[i] : 0;
-    }
+    for (std::size_t i = 0; i < s.owned; ++i)
+      if (hasRow(s, global_row, i)) xx[r++] = global_row[i] >= 0 ? s.p[i] : 0;
     row_.assign(global_row.begin(), global_row.begin() + static_cast<long>(s.owned));
     PetscCall(VecRestoreArray(x_, &xx));
   }
@@ -324,8 +337,8 @@ PetscErrorCode PressureSolver::solve(ParticleStore &s, PressureSolveStats &stats
   PetscCall(VecGetArrayRead(x_, &xx));
   PetscInt r = 0;
   for (std::size_t i = 0; i < s.owned; ++i) {
-    const PetscScalar v = in_vec_[i] ? xx[r++] : 0;
-    s.p[i] = row_[i] >= 0 ? v : 0;  // identity rows: P = 0
+    const PetscScalar v = hasRow(s, row_, i) ? xx[r++] : 0;  // the rows of the last assembly
+    s.p[i] = row_[i] >= 0 ? v : 0;                           // identity rows: P = 0
   }
   PetscCall(VecRestoreArrayRead(x_, &xx));
   PetscFunctionReturn(PETSC_SUCCESS);

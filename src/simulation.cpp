@@ -11,7 +11,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <limits>
 
 namespace mpswedge {
@@ -65,17 +64,7 @@ PetscErrorCode Simulation::setup() {
   c_ = latticeConstants(p_.dp, p_.re_density, p_.re_laplacian);
   if (p_.ppe_pmat_radius > 0 && p_.ppe_pmat_radius != p_.re_laplacian)
     ppe_.setPreconditionerRadius(p_.dp, p_.re_density, p_.ppe_pmat_radius);
-  ppe_.setPreconditionerLag(p_.ppe_pc_lag);
-  if (p_.ppe_pc_lag > 1) {
-    // A reused preconditioner is only an approximation of the new operator: a Krylov method
-    // must correct it. With preonly the solve would return the old system's answer.
-    KSPType type;
-    PetscCall(KSPGetType(ppe_.ksp(), &type));
-    PetscCheck(std::strcmp(type, KSPPREONLY) != 0, comm_, PETSC_ERR_USER_INPUT,
-               "-ppe_pc_lag %d with -ppe_ksp_type preonly: a reused preconditioner needs a Krylov method "
-               "(cg, gmres, ...); use -ppe_pc_lag 1 with preonly",
-               (int)p_.ppe_pc_lag);
-  }
+  PetscCall(ppe_.setPreconditionerLag(p_.ppe_pc_lag));
   // Every rank builds the whole scene (ids 0..N-1) and lays the cell grid over it; then it
   // keeps the particles of its cells, or takes its block of a snapshot's.
   buildScene(p_, s_);

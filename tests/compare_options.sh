@@ -11,10 +11,5 @@ for v in a b; do
   "$mpiexec" --oversubscribe -n "$ranks" "$exe" "$@" $opts -output_dir "$out/$v" -progress_interval 1000 > "$out.$v.log" 2>&1 ||
     { echo "run with '$opts' failed:"; tail -20 "$out.$v.log"; exit 1; }
 done
-awk -F, -v tol="$tol" -v a="$a" -v b="$b" '
-  FNR == 1 { next }
-  NR == FNR { f[FNR] = $3; m = ($3 > m ? $3 : (-$3 > m ? -$3 : m)); next }
-  { d = $3 - f[FNR]; d = d < 0 ? -d : d; r = f[FNR] < 0 ? -f[FNR] : f[FNR];
-    if (r < 1e-12 * m) r = 1e-12 * m; if (d / r > worst) worst = d / r; rows++ }
-  END { printf "\"%s\" vs \"%s\": %d rows, max relative difference of Fy %.3e (tolerance %g)\n", a, b, rows, worst, tol;
-        exit !(rows > 0 && rows == FNR - 1 && worst <= tol) }' "$out/a/force.csv" "$out/b/force.csv"
+awk -F, -v tol="$tol" -v label="\"$a\" vs \"$b\"" -f "$(dirname "$0")/compare_force.awk" \
+  "$out/a/force.csv" "$out/b/force.csv"

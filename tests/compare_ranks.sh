@@ -10,14 +10,8 @@ for n in 1 2 3; do
     { echo "run on $n ranks failed:"; tail -20 "$out.ranks$n.log"; exit 1; }
 done
 for n in 2 3; do
-  # Column 3 is Fy. Relative difference per row, floored at 1e-12 of the largest |Fy|.
-  awk -F, -v tol="$tol" -v n="$n" '
-    FNR == 1 { next }
-    NR == FNR { a[FNR] = $3; m = ($3 > m ? $3 : (-$3 > m ? -$3 : m)); next }
-    { d = $3 - a[FNR]; d = d < 0 ? -d : d; r = a[FNR] < 0 ? -a[FNR] : a[FNR];
-      if (r < 1e-12 * m) r = 1e-12 * m; if (d / r > worst) worst = d / r; rows++ }
-    END { printf "1 vs %d ranks: %d rows, max relative difference of Fy %.3e (tolerance %g)\n", n, rows, worst, tol;
-          exit !(rows > 0 && rows == FNR - 1 && worst <= tol) }' "$out/ranks1/force.csv" "$out/ranks$n/force.csv"
+  awk -F, -v tol="$tol" -v label="1 vs $n ranks" -f "$(dirname "$0")/compare_force.awk" \
+    "$out/ranks1/force.csv" "$out/ranks$n/force.csv"
 done
 rows1=$(wc -l < "$out/ranks1/force.csv")
 for n in 2 3; do

@@ -8,44 +8,6 @@
 
 using namespace mpswedge;
 
-TEST_CASE("PPE solve reproduces a manufactured pressure field", "[ppe]") {
-  testutil::setOptions("-ppe_ksp_rtol 1e-12");
-  const double dp = 0.02;
-  const int nx = 30, ny = 20;
-  auto s = testutil::lattice(nx, ny, dp);
-  const auto rest = testutil::detectAtRest(s, dp);
-  const auto &c = rest.c;
-  const auto &nb = rest.nb;
-  std::vector<double> phi(s.size());
-  for (std::size_t i = 0; i < s.size(); ++i)
-    phi[i] = s.surface[i] ? 0.0 : 1e4 * (1 + std::sin(3 * s.x[i]) * std::cos(2 * s.y[i]) + s.x[i] * s.y[i]);
-  std::vector<double> source;
-  laplacian(s, nb, c, phi, source);
-
-  PressureSolver ppe;
-  REQUIRE(ppe.setup(PETSC_COMM_WORLD, WallPressure::Poisson, 1000, 9.81) == 0);
-  std::vector<PetscInt> rows;
-  REQUIRE(ppe.numberUnknowns(s, nb, c, rows) == 0);
-  REQUIRE(ppe.assemble(s, nb, c, source, rows) == 0);
-  PressureSolveStats stats;
-  REQUIRE(ppe.solve(s, stats) == 0);
-  CHECK(stats.unknowns == (nx - 2) * (ny - 2));
-  CHECK(stats.iterations > 0);
-  double err = 0, norm = 0;
-  for (std::size_t i = 0; i < s.owned; ++i) {
-    err = std::max(err, std::fabs(s.p[i] - phi[i]));
-    norm = std::max(norm, std::fabs(phi[i]));
-  }
-  CHECK(err / norm < 1e-8);
-  // Matrix: symmetric, and each row sums to the weight of its surface neighbours (>= 0).
-  Mat A;
-  REQUIRE(KSPGetOperators(ppe.ksp(), &A, NULL) == 0);
-  PetscBool sym;
-  REQUIRE(MatIsSymmetric(A, 1e-12, &sym) == 0);
-  CHECK(sym);
-  PetscOptionsClear(NULL);
-}
-
 namespace {
 // Sets the source to <lap phi> of the manufactured field (0 on the surface), assembles and
 // solves; returns the largest error over the owned particles relative to max |phi|.
@@ -68,6 +30,28 @@ double solveManufactured(PressureSolver &ppe, ParticleStore &s, const NeighbourL
 }
 }  // namespace
 
+TEST_CASE("PPE solve reproduces a manufactured pressure field", "[ppe]") {
+  testutil::setOptions("-ppe_ksp_rtol 1e-12");
+  const double dp = 0.02;
+  const int nx = 30, ny = 20;
+  auto s = testutil::lattice(nx, ny, dp);
+  const auto rest = testutil::detectAtRest(s, dp);
+  PressureSolver ppe;
+  REQUIRE(ppe.setup(PETSC_COMM_WORLD, WallPressure::Poisson, 1000, 9.81) == 0);
+  PressureSolveStats stats;
+  CHECK(solveManufactured(ppe, s, rest.nb, rest.c, stats) < 1e-8);
+  CHECK(stats.unknowns == (nx - 2) * (ny - 2));
+  CHECK(stats.iterations > 0);
+  // Matrix: symmetric, and each row sums to the weight of its surface neighbours (>= 0).
+  Mat A;
+  REQUIRE(KSPGetOperators(ppe.ksp(), &A, NULL) == 0);
+  PetscBool sym;
+  REQUIRE(MatIsSymmetric(A, 1e-12, &sym) == 0);
+  CHECK(sym);
+  PetscOptionsClear(NULL);
+}
+
+
 // -ppe_pc_lag: the preconditioner of one step serves the next ones while the particles stay
 // where they are in the store. It changes the iterations, never the answer: every solve
 // still returns the manufactured field, with P = 0 exactly on the surface (identity rows).
@@ -83,7 +67,7 @@ TEST_CASE("PPE preconditioner reused over steps: same answers, set-ups only when
   PressureSolver ppe;
   REQUIRE(ppe.setup(PETSC_COMM_WORLD, WallPressure::Poisson, 1000, 9.81) == 0);
   ppe.setPreconditionerRadius(dp, 2.1, rp);
-  ppe.setPreconditionerLag(3);
+  REQUIRE(ppe.setPreconditionerLag(3) == 0);
   PressureSolveStats stats;
   CHECK(solveManufactured(ppe, s, nb, c, stats) < 1e-8);
   CHECK(stats.unknowns == 30 * 20);  // every particle holds a row, the surface ones identity rows

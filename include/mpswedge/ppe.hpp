@@ -61,7 +61,8 @@ class PressureSolver {
   // step (surface and dry Neumann wall particles hold identity rows, P = 0), so that the
   // matrix keeps its size and numbering while the same particles stay on the same ranks; a
   // migration anywhere forces an early rebuild.
-  void setPreconditionerLag(PetscInt lag) { lag_ = lag > 1 ? lag : 1; }
+  // A reused preconditioner needs a Krylov method to correct it: lag > 1 with preonly stops.
+  PetscErrorCode setPreconditionerLag(PetscInt lag);
   // Preconditioner set-ups so far.
   long preconditionerBuilds() const { return builds_; }
   KSP ksp() const { return ksp_; }
@@ -85,7 +86,6 @@ class PressureSolver {
   Vec b_ = nullptr, x_ = nullptr;
   PetscInt first_row_ = 0;
   std::vector<PetscInt> row_;  // global row of each owned particle in the last assembly, -1: none
-  std::vector<char> in_vec_;   // owned particle has an entry in x_ and b_ (an unknown or an identity row)
   PetscInt lag_ = 1, since_build_ = 0;
   long builds_ = 0;
   bool same_layout_ = false;        // numberUnknowns: same rows on every rank as at the last build
