@@ -32,6 +32,9 @@ RunState Simulation::runState() const {
   st.pb_hist = pb_hist_;
   st.front_hist = front_hist_;
   st.its_hist = its_hist_;
+  st.fc_hist = fc_hist_;
+  st.ke_hist = ke_hist_;
+  st.pe_hist = pe_hist_;
   st.cell_owner = halo_.cells().owners();
   st.ranks = size;
   st.migrations_since_partition = halo_.migrationsSincePartition();
@@ -107,6 +110,9 @@ PetscErrorCode Simulation::restartFrom() {
   pb_hist_ = st.pb_hist;
   front_hist_ = st.front_hist;
   its_hist_ = st.its_hist;
+  fc_hist_ = st.fc_hist;
+  ke_hist_ = st.ke_hist;
+  pe_hist_ = st.pe_hist;
   if (!t_hist_.empty()) summary_.front = front_hist_.back();
   if (rank == 0) recoverSeries(p_.output_dir, st.step, series_);
   last_snapshot_step_ = step_;

@@ -6,12 +6,13 @@
 
 namespace mpswedge {
 
-PetscErrorCode computeLoads(MPI_Comm comm, const ParticleStore &s, double tank_length, double dp, Loads &loads) {
+PetscErrorCode computeLoads(MPI_Comm comm, const ParticleStore &s, double tank_length, double dp, double rho,
+                            double gravity, Loads &loads) {
   PetscFunctionBeginUser;
   // fy; bottom wall pressure sum and count; first fluid row pressure sum and count. The wall
   // row sits dp/2 below the bottom and the first fluid row dp/2 above it: their mean is the
-  // pressure on the bottom itself.
-  double sums[5] = {0, 0, 0, 0, 0};
+  // pressure on the bottom itself. Then the fluid's kinetic and potential energy.
+  double sums[7] = {0, 0, 0, 0, 0, 0, 0};
   double extremes[3] = {-std::numeric_limits<double>::max(), -std::numeric_limits<double>::max(), 0.0};
   for (std::size_t i = 0; i < s.owned; ++i) {
     if (s.isWall(i) && s.body[i] == static_cast<int>(Body::Wedge)) sums[0] -= s.p[i] * s.ds[i] * s.ny[i];
@@ -28,9 +29,11 @@ PetscErrorCode computeLoads(MPI_Comm comm, const ParticleStore &s, double tank_l
       extremes[0] = std::max(extremes[0], s.x[i]);
       extremes[1] = std::max(extremes[1], -s.y[i]);
       extremes[2] = std::max(extremes[2], std::hypot(s.u[i], s.v[i]));
+      sums[5] += s.u[i] * s.u[i] + s.v[i] * s.v[i];
+      sums[6] += s.y[i];
     }
   }
-  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, sums, 5, MPI_DOUBLE, MPI_SUM, comm));
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, sums, 7, MPI_DOUBLE, MPI_SUM, comm));
   PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, extremes, 3, MPI_DOUBLE, MPI_MAX, comm));
   loads.fy = sums[0];
   const double p_wall = sums[2] > 0 ? sums[1] / sums[2] : 0, p_fluid = sums[4] > 0 ? sums[3] / sums[4] : 0;
@@ -38,6 +41,9 @@ PetscErrorCode computeLoads(MPI_Comm comm, const ParticleStore &s, double tank_l
   loads.front = extremes[0];
   loads.fluid_ymin = -extremes[1];
   loads.speed_max = extremes[2];
+  const double mass = rho * dp * dp;  // per particle and unit length
+  loads.kinetic = 0.5 * mass * sums[5];
+  loads.potential = mass * gravity * sums[6];
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -95,6 +101,32 @@ ForceFit fitForce(const std::vector<double> &t, const std::vector<double> &F, do
   }
   fit.oscillation = std::sqrt(var / fit.samples) / std::fabs(fit.coefficient);
   return fit;
+}
+
+double EnergyBalance::ratio() const {
+  return rows >= 2 && work_pressure != 0 ? gain / work_pressure : std::numeric_limits<double>::quiet_NaN();
+}
+
+EnergyBalance energyBalance(const std::vector<double> &t, const std::vector<double> &fy,
+                            const std::vector<double> &fy_contact, const std::vector<double> &kinetic,
+                            const std::vector<double> &potential, double V, double t0, double t1) {
+  EnergyBalance e;
+  std::size_t first = t.size(), last = 0;
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    if (t[k] < t0 || t[k] > t1) continue;
+    first = std::min(first, k);
+    last = std::max(last, k);
+  }
+  if (first >= last) return e;
+  e.rows = static_cast<int>(last - first + 1);
+  for (std::size_t k = first; k < last; ++k) {
+    const double h = t[k + 1] - t[k];
+    // The wedge moves down at V and the force is up positive: its work on the fluid is -F (-V).
+    e.work_pressure += 0.5 * h * V * (fy[k] + fy[k + 1]);
+    e.work_contact += 0.5 * h * V * (fy_contact[k] + fy_contact[k + 1]);
+  }
+  e.gain = kinetic[last] - kinetic[first] + potential[last] - potential[first];
+  return e;
 }
 
 }  // namespace mpswedge

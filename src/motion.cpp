@@ -31,11 +31,13 @@ void predict(ParticleStore &s, const NeighbourList &nb, const LatticeConstants &
   }
 }
 
-std::size_t collide(ParticleStore &s, const NeighbourList &nb, const Params &p) {
+std::size_t collide(ParticleStore &s, const NeighbourList &nb, const Params &p, double &wedge_fy) {
+  wedge_fy = 0;
   if (p.collision_distance <= 0) return 0;
   const double dcol = p.collision_distance * p.dp, d2 = dcol * dcol, e = p.collision_restitution;
   std::vector<double> du(s.owned, 0), dv(s.owned, 0);
   std::size_t hits = 0;
+  double wedge_dv = 0;  // sum of the fluid's velocity changes from hitting the wedge, with the sign reversed
   for (std::size_t i = 0; i < s.owned; ++i) {
     if (!s.isFluid(i)) continue;
     for (std::size_t k = nb.begin(i); k < nb.end(i, dcol); ++k) {
@@ -49,6 +51,7 @@ std::size_t collide(ParticleStore &s, const NeighbourList &nb, const Params &p) 
       const double share = s.isFluid(j) ? 0.5 : 1.0;  // equal masses, or an immovable wall
       du[i] -= share * (1 + e) * vn * ex;
       dv[i] -= share * (1 + e) * vn * ey;
+      if (s.isWall(j) && s.body[j] == static_cast<int>(Body::Wedge)) wedge_dv += share * (1 + e) * vn * ey;
       ++hits;
     }
   }
@@ -59,6 +62,7 @@ std::size_t collide(ParticleStore &s, const NeighbourList &nb, const Params &p) 
     s.x[i] += p.dt * du[i];
     s.y[i] += p.dt * dv[i];
   }
+  wedge_fy = p.rho * p.dp * p.dp * wedge_dv / p.dt;  // particle mass per unit length rho dp^2
   return hits;
 }
 

@@ -75,7 +75,7 @@ PetscErrorCode Simulation::setup() {
   // leave the force.csv of the run being resumed as it was.
   if (!p_.restart.empty()) PetscCall(restartFrom());
   PetscCall(makeOutputDir(comm_, p_.output_dir));
-  PetscCall(force_log_.open(comm_, p_.output_dir + "/force.csv", "step,t,Fy,C,Fy_exchange,p_bottom,front,ppe_iterations"));
+  PetscCall(force_log_.open(comm_, p_.output_dir + "/force.csv", "step,t,Fy,C,Fy_exchange,p_bottom,front,Fy_contact,kinetic_energy,potential_energy,ppe_iterations"));
   if (p_.restart.empty()) {
     PetscCall(halo_.distribute(s_));
     PetscCall(halo_.buildGhosts(s_));
@@ -200,9 +200,11 @@ PetscErrorCode Simulation::step() {
 // (Lee et al. 2011): divergence of u* and deviation of n* from n0.
 PetscErrorCode Simulation::pressureSource() {
   PetscFunctionBeginUser;
-  long hits = static_cast<long>(collide(s_, nb_, p_));
-  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &hits, 1, MPI_LONG, MPI_SUM, comm_));
-  if (hits) {  // collisions moved owned particles: the ghosts must follow
+  double hits_force[2] = {0, 0};  // collisions, and the vertical force they put on the wedge
+  hits_force[0] = static_cast<double>(collide(s_, nb_, p_, hits_force[1]));
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, hits_force, 2, MPI_DOUBLE, MPI_SUM, comm_));
+  contact_fy_ = hits_force[1];
+  if (hits_force[0] > 0) {  // collisions moved owned particles: the ghosts must follow
     Stages *st;
     PetscCall(stages(&st));
     PetscCall(PetscLogStagePush(st->halo));
@@ -251,7 +253,7 @@ PetscErrorCode Simulation::solvePressure(PetscInt &iterations) {
 PetscErrorCode Simulation::recordLoads(PetscInt iterations) {
   Loads loads;
   PetscFunctionBeginUser;
-  PetscCall(computeLoads(comm_, s_, p_.tank_length, p_.dp, loads));
+  PetscCall(computeLoads(comm_, s_, p_.tank_length, p_.dp, p_.rho, p_.gravity, loads));
   PetscCheck(loads.fluid_ymin > -(p_.wall_layers + p_.dummy_layers) * p_.dp, comm_, PETSC_ERR_FP,
              "step %d (t = %g s): a fluid particle left the tank through the bottom (y = %g m); the run is "
              "unstable, try a smaller -dt",
@@ -273,6 +275,9 @@ PetscErrorCode Simulation::recordLoads(PetscInt iterations) {
   fx_hist_.push_back(fy_exchange);
   pb_hist_.push_back(loads.p_bottom);
   front_hist_.push_back(loads.front);
+  fc_hist_.push_back(contact_fy_);
+  ke_hist_.push_back(loads.kinetic);
+  pe_hist_.push_back(loads.potential);
   its_hist_.push_back(double(iterations));
   summary_.front = loads.front;
   PetscCall(logRow(t_hist_.size() - 1));
@@ -283,7 +288,9 @@ PetscErrorCode Simulation::logRow(std::size_t k) {
   PetscFunctionBeginUser;
   const double t = t_hist_[k];
   const double C = p_.scene == SceneType::Wedge ? f_hist_[k] / (p_.rho * std::pow(p_.velocity, 3) * t) : 0.0;
-  PetscCall(force_log_.row({double(k + 1), t, f_hist_[k], C, fx_hist_[k], pb_hist_[k], front_hist_[k], its_hist_[k]}, 7));
+  PetscCall(force_log_.row({double(k + 1), t, f_hist_[k], C, fx_hist_[k], pb_hist_[k], front_hist_[k], fc_hist_[k],
+                            ke_hist_[k], pe_hist_[k], its_hist_[k]},
+                           10));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -363,6 +370,9 @@ PetscErrorCode Simulation::finish() {
     const double ts = p_.tSeparation();
     summary_.fit = fitForce(t_hist_, f_hist_, p_.rho, p_.velocity, p_.window_start * ts, p_.window_end * ts);
     summary_.fit_exchange = fitForce(t_hist_, fx_hist_, p_.rho, p_.velocity, p_.window_start * ts, p_.window_end * ts);
+    summary_.fit_contact = fitForce(t_hist_, fc_hist_, p_.rho, p_.velocity, p_.window_start * ts, p_.window_end * ts);
+    summary_.energy = energyBalance(t_hist_, f_hist_, fc_hist_, ke_hist_, pe_hist_, p_.velocity,
+                                    p_.window_start * ts, p_.window_end * ts);
   }
   {
     double sum = 0;
@@ -489,6 +499,11 @@ PetscErrorCode Simulation::writeSummary() {
     j.add("force_oscillation", f.oscillation);
     j.add("exchange_force_coefficient", summary_.fit_exchange.coefficient);
     j.add("exchange_force_coefficient_raw", summary_.fit_exchange.raw);
+    j.add("contact_force_coefficient_raw", summary_.fit_contact.raw);
+    j.add("energy_gain_window", summary_.energy.gain);
+    j.add("work_pressure_window", summary_.energy.work_pressure);
+    j.add("work_contact_window", summary_.energy.work_contact);
+    j.add("energy_ratio", summary_.energy.ratio());
     j.add("mlm", reference::mlm(b));
     j.add("wagner", reference::wagner(b));
     j.add("von_karman", reference::vonKarman(b));
@@ -514,10 +529,11 @@ PetscErrorCode Simulation::writeSummary() {
     PetscCall(PetscPrintf(comm_,
                           "force coefficient C = F/(rho V^3 t) over [%.3f, %.3f] s (%d samples):\n"
                           "  fitted (slamming part) %.4f   raw mean %.4f   oscillation %.3f   (momentum exchange: fitted %.4f, raw %.4f)\n"
+                          "  collisions with the wedge add %.4f (raw); energy the fluid gained over the window / work of the wall pressures %.3f\n"
                           "  MLM %.4f (error %+.1f%%)   exact similarity %.4f   paper MPS %.2f   Wagner %.3f   von Karman %.3f\n",
                           p_.window_start * p_.tSeparation(), p_.window_end * p_.tSeparation(), f.samples,
                           f.coefficient, f.raw, f.oscillation, summary_.fit_exchange.coefficient,
-                          summary_.fit_exchange.raw, reference::mlm(b),
+                          summary_.fit_exchange.raw, summary_.fit_contact.raw, summary_.energy.ratio(), reference::mlm(b),
                           100 * (f.coefficient / reference::mlm(b) - 1), reference::exactSimilarity(b),
                           reference::paperMps(b), reference::wagner(b), reference::vonKarman(b)));
   }

@@ -2,7 +2,8 @@ find_path(CATCH2_INCLUDE_DIR catch2/catch.hpp REQUIRED)
 
 add_executable(mpswedge_tests
   main.cpp test_kernel.cpp test_operators.cpp test_surface.cpp test_reference.cpp
-  test_scene.cpp test_ppe.cpp test_runs.cpp test_decomposition.cpp test_snapshot.cpp test_shifting.cpp)
+  test_scene.cpp test_ppe.cpp test_runs.cpp test_decomposition.cpp test_snapshot.cpp test_shifting.cpp
+  test_balance.cpp)
 target_include_directories(mpswedge_tests PRIVATE ${CATCH2_INCLUDE_DIR})
 target_link_libraries(mpswedge_tests PRIVATE mpswedge_lib)
 
@@ -21,6 +22,7 @@ mpswedge_catch_test(reference "[reference]" 1)
 mpswedge_catch_test(scene "[scene]" 1)
 mpswedge_catch_test(ppe "[ppe]" 1)
 mpswedge_catch_test(shifting "[shifting]" 1)
+mpswedge_catch_test(balance "[balance]" 1)
 mpswedge_catch_test(hydrostatic "[hydrostatic]" 1)
 mpswedge_catch_test(wedge45 "[wedge45]" 1)
 set_tests_properties(wedge45 hydrostatic PROPERTIES TIMEOUT 1200)

@@ -61,6 +61,7 @@ TEST_CASE("snapshot write and read: every field, any rank count", "[snapshot]") 
   state.t = 0.0056;
   state.t_hist = {1, 2, 3, 4, 5, 6, 7};
   state.fy_hist = state.fx_hist = state.pb_hist = state.front_hist = state.its_hist = state.t_hist;
+  state.fc_hist = state.ke_hist = state.pe_hist = state.t_hist;
   const std::string path = "test_out/snapshot/roundtrip.h5";
   if (writers != MPI_COMM_NULL) {
     ParticleStore mine = full;

@@ -17,10 +17,16 @@ struct Loads {
   double front = 0;       // largest x of any fluid particle (surge front)
   double fluid_ymin = 0;  // lowest fluid particle (a leak through the bottom shows here)
   double speed_max = 0;   // largest fluid speed (for the Courant number)
+  double kinetic = 0;     // kinetic energy of the fluid, sum rho dp^2 |u|^2 / 2 (J/m)
+  double potential = 0;   // potential energy of the fluid, sum rho dp^2 g y (J/m)
 };
 
 // F = -sum P ds n over the wedge's first-kind wall particles (n points into the water).
-PetscErrorCode computeLoads(MPI_Comm comm, const ParticleStore &s, double tank_length, double dp, Loads &loads);
+// The fluid's energies give the energy balance of the run: with the tank at rest and the
+// wedge at constant speed, what the fluid gains is the work F V dt the wedge does on it,
+// less what the scheme dissipates (summary.json, energy_ratio).
+PetscErrorCode computeLoads(MPI_Comm comm, const ParticleStore &s, double tank_length, double dp, double rho,
+                            double gravity, Loads &loads);
 
 // Cross-check of Fy by momentum exchange: the vertical force the wedge's wall particles exert
 // on the fluid through the pressure-gradient model, with the sign reversed (Newton's third
@@ -40,5 +46,20 @@ struct ForceFit {
 // Fit over t0 <= t <= t1; samples with t <= 0 are skipped.
 ForceFit fitForce(const std::vector<double> &t, const std::vector<double> &F, double rho, double V,
                   double t0, double t1);
+
+// Energy balance between the history rows nearest t0 and t1 (J/m): the fluid's gain in
+// kinetic plus potential energy against the work the wedge did on it, V times the
+// time integral of the force (trapezoidal over the rows), from its wall pressures and from
+// collisions. The tank is at rest and does no work, so in an exact inviscid scheme
+// gain = work_pressure + work_contact; numerical dissipation makes the gain smaller.
+struct EnergyBalance {
+  double gain = 0, work_pressure = 0, work_contact = 0;
+  int rows = 0;  // rows between t0 and t1, both included
+  // gain / work_pressure: above 1, the fluid gained more than the reported force gave it.
+  double ratio() const;
+};
+EnergyBalance energyBalance(const std::vector<double> &t, const std::vector<double> &fy,
+                            const std::vector<double> &fy_contact, const std::vector<double> &kinetic,
+                            const std::vector<double> &potential, double V, double t0, double t1);
 
 }  // namespace mpswedge

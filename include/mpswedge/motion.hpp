@@ -20,8 +20,11 @@ void predict(ParticleStore &s, const NeighbourList &nb, const LatticeConstants &
 // Koshizuka's collision model: fluid pairs closer than collision_distance * dp that approach
 // each other lose the approaching part of their relative velocity (restitution e); a wall
 // is of infinite mass. Each particle applies its own share, so owners need no ghost writes.
-// Returns the number of collisions on this rank.
-std::size_t collide(ParticleStore &s, const NeighbourList &nb, const Params &p);
+// Returns the number of collisions on this rank. wedge_fy gets the vertical force (N/m, up
+// positive, over this step) that the collisions of this rank's fluid particles with the
+// wedge's wall particles put on the wedge: minus the momentum they give the fluid, per dt.
+// It is a force on the body that the wall pressures do not carry (see computeLoads).
+std::size_t collide(ParticleStore &s, const NeighbourList &nb, const Params &p, double &wedge_fy);
 
 // u = u* - dt/rho <grad P>, r = r* - dt^2/rho <grad P> for fluid particles.
 void correct(ParticleStore &s, const NeighbourList &nb, const LatticeConstants &c, const Params &p,

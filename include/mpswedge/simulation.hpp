@@ -23,6 +23,8 @@ struct RunSummary {
   double wall_seconds = 0, ppe_iterations_mean = 0;
   ForceFit fit;
   ForceFit fit_exchange;  // the same fit of the momentum-exchange force
+  ForceFit fit_contact;   // the same fit of the collision force on the wedge (not in fit)
+  EnergyBalance energy;   // over the coefficient window
   double bottom_pressure = 0;  // time mean over the last quarter of the run
   double front = 0;            // surge front at the end
   double cfl_max_observed = 0;  // largest fluid Courant number of the run
@@ -95,7 +97,8 @@ class Simulation {
   PetscErrorCode wallTimeLimitReached(double loop_start, bool &stop);
   double t_ = 0, wall_start_ = 0;
   long ppe_its_total_ = 0;
-  std::vector<double> t_hist_, f_hist_, fx_hist_, pb_hist_, front_hist_, its_hist_;
+  double contact_fy_ = 0;  // this step's collision force on the wedge (N/m)
+  std::vector<double> t_hist_, f_hist_, fx_hist_, pb_hist_, front_hist_, its_hist_, fc_hist_, ke_hist_, pe_hist_;
   std::vector<double> work_a_, work_b_, source_;
   std::vector<PetscInt> global_row_;
 };
