@@ -211,8 +211,17 @@ PetscErrorCode processOptions(MPI_Comm comm, Params &p) {
   PetscCall(PetscOptionsBool("-clamp_negative_pressure", "set negative pressures to zero after the solve", "", p.clamp_negative_pressure, &p.clamp_negative_pressure, NULL));
   PetscCall(PetscOptionsReal("-collision_distance", "collision model distance (units of dp), in [0, 1); 0: off", "", p.collision_distance, &p.collision_distance, NULL));
   PetscCall(PetscOptionsReal("-collision_restitution", "collision restitution coefficient, in [0, 1]", "", p.collision_restitution, &p.collision_restitution, NULL));
-  PetscCall(PetscOptionsReal("-shift_coefficient", "particle shifting: A in dr = -A dp^2 grad C (-shift_scale fixed), in [0, 1], or in dr = -A dp |u| dt grad C (velocity), in [0, 10]; 0: off", "", p.shift_coefficient, &p.shift_coefficient, NULL));
   PetscCall(PetscOptionsEnum("-shift_scale", "particle shifting per step: fixed (A dp^2 grad C) or velocity (A dp |u| dt grad C, Skillen et al. 2013)", "", kShiftScales, shift_scale, &shift_scale, NULL));
+  // Without -shift_coefficient the form chosen sets A, so -shift_scale fixed alone is
+  // the fixed form at its own default; -help then shows the default of that form.
+  {
+    PetscBool given;
+    PetscCall(PetscOptionsHasName(NULL, NULL, "-shift_coefficient", &given));
+    if (!given)
+      p.shift_coefficient = static_cast<ShiftScale>(shift_scale) == ShiftScale::Fixed ? Params::kShiftFixedDefault
+                                                                                      : Params::kShiftVelocityDefault;
+  }
+  PetscCall(PetscOptionsReal("-shift_coefficient", "particle shifting: A in dr = -A dp^2 grad C (-shift_scale fixed; default 0.2), in [0, 1], or in dr = -A dp |u| dt grad C (velocity; default 5), in [0, 10]; 0: off", "", p.shift_coefficient, &p.shift_coefficient, NULL));
   PetscCall(PetscOptionsBool("-shift_velocity", "correct the velocity of a shifted particle to its new position, u += (dr.grad) u", "", p.shift_velocity, &p.shift_velocity, NULL));
   PetscCall(PetscOptionsReal("-shift_max", "largest shift per step (units of dp), in (0, 0.5]", "", p.shift_max, &p.shift_max, NULL));
   PetscCall(PetscOptionsReal("-cfl_max", "Courant number bound for -dt, in (0, 1]", "", p.cfl_max, &p.cfl_max, NULL));
@@ -224,6 +233,7 @@ PetscErrorCode processOptions(MPI_Comm comm, Params &p) {
   PetscCall(PetscOptionsReal("-output_interval", "HDF5 snapshot every this many seconds of physical time, >= 0; 0: none", "", p.output_interval, &p.output_interval, NULL));
   PetscCall(PetscOptionsInt("-output_interval_steps", "HDF5 snapshot every this many steps, >= 0; 0: none", "", p.output_interval_steps, &p.output_interval_steps, NULL));
   PetscCall(PetscOptionsString("-restart", "resume from this HDF5 snapshot (any rank count)", "", restart, restart, sizeof(restart), NULL));
+  PetscCall(PetscOptionsBool("-restart_allow_changes", "let -restart continue with physics options that differ from the snapshot's (they are listed); otherwise such a restart stops", "", p.restart_allow_changes, &p.restart_allow_changes, NULL));
   PetscCall(PetscOptionsReal("-wall_time_limit", "stop with an HDF5 checkpoint before this wall time (s), >= 0; 0: none", "", p.wall_time_limit, &p.wall_time_limit, NULL));
   PetscCall(PetscOptionsBool("-particles_csv", "write the final state of every particle to particles.csv", "", p.particles_csv, &p.particles_csv, NULL));
   PetscOptionsEnd();

@@ -196,6 +196,15 @@ std::vector<std::pair<const char *, double>> numericParams(const Params &p) {
           {"window_start", p.window_start}, {"window_end", p.window_end}};
 }
 
+std::vector<std::pair<const char *, std::string>> namedParams(const Params &p) {
+  return {{"scene", sceneName(p.scene)},
+          {"placement", placementName(p.placement)},
+          {"wall_pressure", wallPressureName(p.wall_pressure)},
+          {"pressure_gradient", gradientName(p.pressure_gradient)},
+          {"ppe_divergence", divergenceName(p.ppe_divergence)},
+          {"shift_scale", shiftScaleName(p.shift_scale)}};
+}
+
 }  // namespace
 
 PetscErrorCode writeSnapshot(MPI_Comm comm, const std::string &path, const Params &p, const ParticleStore &s,
@@ -278,12 +287,7 @@ PetscErrorCode writeSnapshot(MPI_Comm comm, const std::string &path, const Param
     ok = ok && writeAttr(file, "time", state.t) >= 0;
     ok = ok && writeAttr(file, "ppe_iterations_total", state.ppe_iterations_total) >= 0;
     ok = ok && writeAttr(file, "case", p.case_name) >= 0;
-    ok = ok && writeAttr(file, "scene", std::string(sceneName(p.scene))) >= 0;
-    ok = ok && writeAttr(file, "placement", std::string(placementName(p.placement))) >= 0;
-    ok = ok && writeAttr(file, "wall_pressure", std::string(wallPressureName(p.wall_pressure))) >= 0;
-    ok = ok && writeAttr(file, "pressure_gradient", std::string(gradientName(p.pressure_gradient))) >= 0;
-    ok = ok && writeAttr(file, "ppe_divergence", std::string(divergenceName(p.ppe_divergence))) >= 0;
-    ok = ok && writeAttr(file, "shift_scale", std::string(shiftScaleName(p.shift_scale))) >= 0;
+    for (const auto &kv : namedParams(p)) ok = ok && writeAttr(file, kv.first, kv.second) >= 0;
     for (const auto &kv : numericParams(p)) ok = ok && writeAttr(file, kv.first, kv.second) >= 0;
     {
       char *all = nullptr;
@@ -335,6 +339,17 @@ PetscErrorCode readSnapshot(MPI_Comm comm, const std::string &option, const std:
                readAttr(file, "re_density", info.re_density) && readAttr(file, "re_laplacian", info.re_laplacian) &&
                readAttr(file, "t_sep", info.t_sep) && readAttr(file, "tank_length", info.tank_length);
   PetscCheck(attrs, comm, PETSC_ERR_FILE_UNEXPECTED, "%s %s: a snapshot attribute is missing", opt, file_name);
+  for (const auto &kv : numericParams(Params{})) {
+    double v;
+    attrs = attrs && readAttr(file, kv.first, v);
+    info.numbers.emplace_back(kv.first, v);
+  }
+  for (const auto &kv : namedParams(Params{})) {
+    std::string v;
+    attrs = attrs && readAttr(file, kv.first, v);
+    info.names.emplace_back(kv.first, v);
+  }
+  PetscCheck(attrs, comm, PETSC_ERR_FILE_UNEXPECTED, "%s %s: an option attribute is missing", opt, file_name);
 
   IdBlocks b;
   PetscCall(makeLayout(comm, n, b));
@@ -441,6 +456,37 @@ PetscErrorCode checkRestartCompatible(MPI_Comm comm, const std::string &path, co
   PetscCheck(info.scene == std::string(sceneName(p.scene)), comm, PETSC_ERR_USER_INPUT,
              "-restart %s: the snapshot is of a %s scene, this run a %s scene", path.c_str(), info.scene.c_str(),
              sceneName(p.scene));
+  // The physics options: a restart continues the same run unless told otherwise. -t_end may
+  // be extended and the window is analysis only; solver options are not recorded here
+  // (they change the answer within the solver tolerance).
+  std::string changes;
+  int count = 0;
+  char buf[256];
+  const auto now = numericParams(p);
+  for (std::size_t k = 0; k < now.size() && k < info.numbers.size(); ++k) {
+    const std::string name = now[k].first;
+    if (name == "t_end" || name == "window_start" || name == "window_end") continue;
+    const double file = info.numbers[k].second, run = now[k].second;
+    if (std::fabs(file - run) <= 1e-12 * std::max(1.0, std::fabs(file))) continue;
+    std::snprintf(buf, sizeof(buf), "%s-%s %g in the snapshot, %g in this run", count ? "; " : "", name.c_str(), file, run);
+    changes += buf;
+    ++count;
+  }
+  const auto named = namedParams(p);
+  for (std::size_t k = 0; k < named.size() && k < info.names.size(); ++k) {
+    if (info.names[k].second == named[k].second) continue;
+    std::snprintf(buf, sizeof(buf), "%s-%s %s in the snapshot, %s in this run", count ? "; " : "", named[k].first,
+                  info.names[k].second.c_str(), named[k].second.c_str());
+    changes += buf;
+    ++count;
+  }
+  PetscCheck(count == 0 || p.restart_allow_changes, comm, PETSC_ERR_USER_INPUT,
+             "-restart %s: %d physics option(s) differ from the run that wrote it: %s. Give the snapshot's values "
+             "(its attribute \"options\" holds that run's command line), or add -restart_allow_changes to continue "
+             "with this run's",
+             path.c_str(), count, changes.c_str());
+  if (count)
+    PetscCall(PetscPrintf(comm, "mpswedge: -restart with changed physics (-restart_allow_changes): %s\n", changes.c_str()));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 

@@ -90,7 +90,7 @@ function(mpswedge_snapshot_check mode)
     set_tests_properties(snapshot_${mode} PROPERTIES FIXTURES_REQUIRED snapshot_run)
   endif()
 endfunction()
-foreach(mode run restart_same restart_other post xdmf bad_files bad_restart_keeps_output)
+foreach(mode run restart_same restart_other restart_allowed post xdmf bad_files bad_restart_keeps_output)
   mpswedge_snapshot_check(${mode})
 endforeach()
 # A damaged or foreign file stops -restart and mpswedge-post with a clear message.
@@ -105,6 +105,8 @@ mpswedge_bad_file(restart_text "-restart .*text.h5: not an HDF5 file" ${RESTART}
 mpswedge_bad_file(restart_foreign "-restart .*foreign.h5: an HDF5 file, but not an mpswedge snapshot" ${RESTART} ${SNAP_DIR}/foreign.h5)
 mpswedge_bad_file(restart_missing "-restart .*nosuch.h5: cannot open the file" ${RESTART} ${SNAP_DIR}/nosuch.h5)
 mpswedge_bad_file(restart_other_case "-restart .*: the snapshot has -dp 0.02, this run -dp 0.04" $<TARGET_FILE:mpswedge> -case wedge45 -dp 0.04 -output_dir ${SNAP_DIR}/bad -restart ${SNAP_DIR}/full/snapshots/snap_000050.h5)
+# Changed physics stops a restart (naming each option), unless -restart_allow_changes.
+mpswedge_bad_file(restart_changed_physics "-restart .*: 2 physics option\\(s\\) differ from the run that wrote it: -shift_coefficient 5 in the snapshot, 2 in this run; -pressure_gradient min in the snapshot, sum in this run.*-restart_allow_changes" $<TARGET_FILE:mpswedge> -case wedge45 -dp 0.02 -dt 0.0008 -t_end 0.08 -shift_coefficient 2 -pressure_gradient sum -output_dir ${SNAP_DIR}/bad -restart ${SNAP_DIR}/full/snapshots/snap_000050.h5)
 mpswedge_bad_file(post_truncated "mpswedge-post .*truncated.h5: .*(truncated|damaged)" $<TARGET_FILE:mpswedge-post> ${SNAP_DIR}/truncated.h5)
 mpswedge_bad_file(post_foreign "mpswedge-post .*foreign.h5: an HDF5 file, but not an mpswedge snapshot" $<TARGET_FILE:mpswedge-post> ${SNAP_DIR}/foreign.h5)
 mpswedge_bad_file(post_no_snapshots "mpswedge-post .*: no snapshots in" $<TARGET_FILE:mpswedge-post> ${CMAKE_CURRENT_BINARY_DIR})

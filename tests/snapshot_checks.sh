@@ -4,6 +4,7 @@
 #   run            the 2-rank run with snapshots every 25 steps (the fixture)
 #   restart_same   restart at step 50 on 2 ranks: force.csv identical, byte for byte
 #   restart_other  restart at step 50 on 1 and on 3 ranks: Fy within 1e-6 relative
+#   restart_allowed  restart at step 50 with a changed physics option and -restart_allow_changes
 #   post           mpswedge-post reproduces force.csv within 1e-10 relative
 #   xdmf           the XDMF parses and every dataset it names exists with its shape
 #   bad_files      prepares a truncated, a text and a foreign HDF5 file for the bad-input tests
@@ -28,6 +29,12 @@ case $mode in
     run -n 2 "$exe" "${opts[@]}" -restart "$dir/full/snapshots/snap_000050.h5" -output_dir "$dir/r2" > "$dir/r2.log"
     grep "restart from" "$dir/r2.log"
     cmp "$dir/full/force.csv" "$dir/r2/force.csv" && echo "restart on 2 ranks: force.csv identical to the uninterrupted run"
+    ;;
+  restart_allowed)
+    # The same restart with a changed physics option and -restart_allow_changes runs on and says so.
+    run -n 2 "$exe" "${opts[@]}" -shift_coefficient 2 -restart_allow_changes -restart "$dir/full/snapshots/snap_000050.h5" -output_dir "$dir/ra" > "$dir/ra.log"
+    grep "restart with changed physics (-restart_allow_changes): -shift_coefficient 5 in the snapshot, 2 in this run" "$dir/ra.log"
+    [ "$(wc -l < "$dir/ra/force.csv")" = 101 ] || { echo "the allowed restart did not run to the end"; exit 1; }
     ;;
   restart_other)
     for n in 1 3; do

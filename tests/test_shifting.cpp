@@ -1,5 +1,6 @@
 // Particle shifting: nothing moves on a perfect lattice, a displaced particle is pushed back
 // toward its lattice site, and a surface particle moves only along the surface.
+#include "mpswedge/params.hpp"
 #include "mpswedge/shifting.hpp"
 #include "test_util.hpp"
 
@@ -97,4 +98,25 @@ TEST_CASE("the velocity-scaled shift is the fixed one times |u| dt / l0, and non
   CHECK(vy[k] == Approx(fy[k]).epsilon(1e-12));
   CHECK(vx[m] == Approx(0.3 * fx[m]).epsilon(1e-12));
   CHECK(vy[m] == Approx(0.3 * fy[m]).epsilon(1e-12));
+}
+
+TEST_CASE("each shift form has its own default strength; a given one is kept", "[shifting]") {
+  const struct {
+    const char *opts;
+    ShiftScale scale;
+    double coefficient;
+  } cases[] = {{"-case wedge45", ShiftScale::Velocity, Params::kShiftVelocityDefault},
+               {"-case wedge45 -shift_scale fixed", ShiftScale::Fixed, Params::kShiftFixedDefault},
+               {"-case wedge45 -shift_scale fixed -shift_coefficient 0.1", ShiftScale::Fixed, 0.1},
+               {"-case wedge45 -shift_coefficient 2", ShiftScale::Velocity, 2},
+               {"-case hydrostatic", ShiftScale::Fixed, 0.2}};  // the case file sets both
+  for (const auto &e : cases) {
+    INFO(e.opts);
+    testutil::setOptions(e.opts);
+    Params p;
+    REQUIRE(processOptions(PETSC_COMM_WORLD, p) == 0);
+    CHECK(p.shift_scale == e.scale);
+    CHECK(p.shift_coefficient == e.coefficient);
+  }
+  PetscOptionsClear(NULL);
 }

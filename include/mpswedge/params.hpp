@@ -65,8 +65,10 @@ struct Params {
   double collision_distance = 0.8, collision_restitution = 0.2;  // distance in units of dp
   double cfl_max = 0.25;
   // Particle shifting after the correction (docs/method.md): dr = -A l0^2 grad C (fixed) or
-  // -A l0 |u| dt grad C (velocity), |dr| <= max l0.
-  double shift_coefficient = 5, shift_max = 0.2;
+  // -A l0 |u| dt grad C (velocity), |dr| <= max l0. Each form has its own default A, the
+  // same shift where the water moves at V at the paper's step (V dt / l0 = 0.04).
+  static constexpr double kShiftFixedDefault = 0.2, kShiftVelocityDefault = 5;
+  double shift_coefficient = kShiftVelocityDefault, shift_max = 0.2;
   ShiftScale shift_scale = ShiftScale::Velocity;
   PetscBool shift_velocity = PETSC_FALSE;  // carry the velocity to the shifted position (Taylor)
 
@@ -85,6 +87,8 @@ struct Params {
   double output_interval = 0;
   PetscInt output_interval_steps = 0;
   std::string restart;  // snapshot to resume from; empty: start at t = 0
+  // A restart whose physics options differ from the snapshot's stops unless this is set.
+  PetscBool restart_allow_changes = PETSC_FALSE;
   // Batch jobs: stop with a checkpoint before this many seconds of wall time; 0: no limit.
   double wall_time_limit = 0;
 

@@ -33,6 +33,9 @@ struct RunState {
 struct SnapshotInfo {
   long particles = 0;
   std::string case_name, scene, placement;
+  // Every numeric and named option the snapshot records (name, value), for the restart check.
+  std::vector<std::pair<std::string, double>> numbers;
+  std::vector<std::pair<std::string, std::string>> names;
   double dp = 0, dt = 0, rho = 0, velocity = 0, deadrise = 0, half_breadth = 0, wedge_height = 0, wedge_x = 0,
          water_depth = 0, gravity = 0, re_density = 0, re_laplacian = 0, t_sep = 0, tank_length = 0;
 };
