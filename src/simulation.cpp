@@ -135,9 +135,11 @@ PetscErrorCode Simulation::step() {
   PetscCall(stages(&st));
   ++step_;
   t_ = step_ * p_.dt;
+  PetscCall(budgetMark(-1));
   PetscCall(PetscLogStagePush(st->operators));
   predict(s_, nb_, c_, p_, work_a_, work_b_);  // previous list: see motion.hpp
   PetscCall(PetscLogStagePop());
+  PetscCall(budgetMark(kPredict));
 
   PetscCall(PetscLogStagePush(st->halo));
   PetscCall(exchange());
@@ -166,9 +168,11 @@ PetscErrorCode Simulation::step() {
   PetscCall(halo_.refresh(s_, {&s_.p}));
   PetscCall(PetscLogStagePop());
 
+  PetscCall(budgetMark(-1));
   PetscCall(PetscLogStagePush(st->operators));
   correct(s_, nb_, c_, p_, work_a_, work_b_);
   PetscCall(PetscLogStagePop());
+  PetscCall(budgetMark(kCorrect));
 
   // The next prediction's viscous term and the momentum-exchange force read the ghosts'
   // corrected state; without either, the ghosts are rebuilt before anything reads them.
@@ -190,6 +194,7 @@ PetscErrorCode Simulation::step() {
     }
   }
 
+  PetscCall(budgetMark(kShift));
   PetscCall(PetscLogStagePush(st->output));
   PetscCall(recordLoads(its));
   PetscCall(PetscLogStagePop());
@@ -201,7 +206,9 @@ PetscErrorCode Simulation::step() {
 PetscErrorCode Simulation::pressureSource() {
   PetscFunctionBeginUser;
   double hits_force[2] = {0, 0};  // collisions, and the vertical force they put on the wedge
+  PetscCall(budgetMark(-1));
   hits_force[0] = static_cast<double>(collide(s_, nb_, p_, hits_force[1]));
+  PetscCall(budgetMark(kCollide));
   PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, hits_force, 2, MPI_DOUBLE, MPI_SUM, comm_));
   contact_fy_ = hits_force[1];
   if (hits_force[0] > 0) {  // collisions moved owned particles: the ghosts must follow
@@ -246,6 +253,22 @@ PetscErrorCode Simulation::solvePressure(PetscInt &iterations) {
   PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &finite, 1, MPI_INT, MPI_MIN, comm_));
   PetscCheck(finite, comm_, PETSC_ERR_FP, "step %d (t = %g s): the pressure is NaN or Inf; try a smaller -dt",
              (int)step_, t_);
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode Simulation::budgetMark(int phase) {
+  PetscFunctionBeginUser;
+  if (!p_.energy_budget) PetscFunctionReturn(PETSC_SUCCESS);
+  double e = 0;
+  for (std::size_t i = 0; i < s_.owned; ++i)
+    if (s_.isFluid(i)) e += 0.5 * (s_.u[i] * s_.u[i] + s_.v[i] * s_.v[i]) + p_.gravity * s_.y[i];
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &e, 1, MPI_DOUBLE, MPI_SUM, comm_));
+  e *= p_.rho * p_.dp * p_.dp;
+  // The steps that take the history from its first row in the window to its last (the
+  // rows energyBalance compares): so the phases sum to energy_gain_window exactly.
+  const double ts = p_.scene == SceneType::Wedge ? p_.tSeparation() : 0, t_prev = (step_ - 1) * p_.dt;
+  if (phase >= 0 && t_prev >= p_.window_start * ts && t_ <= p_.window_end * ts) budget_[phase] += e - budget_last_;
+  budget_last_ = e;
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -504,6 +527,12 @@ PetscErrorCode Simulation::writeSummary() {
     j.add("work_pressure_window", summary_.energy.work_pressure);
     j.add("work_contact_window", summary_.energy.work_contact);
     j.add("energy_ratio", summary_.energy.ratio());
+    if (p_.energy_budget) {
+      char buf[256];
+      std::snprintf(buf, sizeof(buf), "{\"predict\": %.10g, \"collide\": %.10g, \"correct\": %.10g, \"shift\": %.10g}",
+                    budget_[kPredict], budget_[kCollide], budget_[kCorrect], budget_[kShift]);
+      j.addRaw("energy_budget_window", buf);
+    }
     j.add("mlm", reference::mlm(b));
     j.add("wagner", reference::wagner(b));
     j.add("von_karman", reference::vonKarman(b));

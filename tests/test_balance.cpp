@@ -74,3 +74,31 @@ TEST_CASE("energy balance: exact for a force linear in time and the energy it gi
   // A window without two rows has no ratio.
   CHECK(std::isnan(energyBalance(t, f, fc, ke, pe, V, 0.5, 0.6).ratio()));
 }
+
+TEST_CASE("energy budget of a wedge run: the phases sum to the gain, gravity's share is exact", "[balance]") {
+  // Without viscosity the prediction u* = u + g dt, y* = y + dt v* changes each fluid
+  // particle's energy by exactly -m g^2 dt^2 / 2, whatever the flow: a check of the budget's
+  // bookkeeping on a real run, with collisions, the PPE and shifting in between.
+  testutil::setOptions("-case wedge45 -dp 0.04 -dt 0.0016 -nu 0 -energy_budget -output_interval 0 "
+                       "-output_dir test_out/balance -progress_interval 1000");
+  Simulation sim(PETSC_COMM_WORLD);
+  REQUIRE(sim.run() == 0);
+  const auto &p = sim.params();
+  const auto &e = sim.summary().energy;
+  const double sum = sim.budget(Simulation::kPredict) + sim.budget(Simulation::kCollide) +
+                     sim.budget(Simulation::kCorrect) + sim.budget(Simulation::kShift);
+  INFO("phases " << sim.budget(0) << " " << sim.budget(1) << " " << sim.budget(2) << " " << sim.budget(3) << ", gain "
+                 << e.gain);
+  CHECK(sum == Approx(e.gain).epsilon(1e-9));
+  long fluid = 0;
+  for (std::size_t i = 0; i < sim.particles().owned; ++i) fluid += sim.particles().isFluid(i);
+  REQUIRE(MPI_Allreduce(MPI_IN_PLACE, &fluid, 1, MPI_LONG, MPI_SUM, PETSC_COMM_WORLD) == MPI_SUCCESS);
+  const auto &t = sim.times();
+  const double ts = p.tSeparation(), t0 = p.window_start * ts, t1 = p.window_end * ts;
+  long steps = 0;
+  for (std::size_t k = 1; k < t.size(); ++k) steps += t[k - 1] >= t0 && t[k] <= t1;
+  REQUIRE(steps == e.rows - 1);
+  const double m = p.rho * p.dp * p.dp;
+  CHECK(sim.budget(Simulation::kPredict) == Approx(-0.5 * m * p.gravity * p.gravity * p.dt * p.dt * fluid * steps).epsilon(1e-9));
+  PetscOptionsClear(NULL);
+}

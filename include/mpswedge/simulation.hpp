@@ -39,6 +39,7 @@ struct RunSummary {
 
 class Simulation {
  public:
+  enum BudgetPhase { kPredict, kCollide, kCorrect, kShift, kPhases };
   explicit Simulation(MPI_Comm comm) : comm_(comm) {}
 
   // Reads the options (case file first), checks them and builds the scene. Returns with
@@ -55,6 +56,8 @@ class Simulation {
   const NeighbourList &neighbours() const { return nb_; }
   const Halo &halo() const { return halo_; }
   const RunSummary &summary() const { return summary_; }
+  // -energy_budget: the fluid's energy change per phase over the window (J/m).
+  double budget(int phase) const { return budget_[phase]; }
   const std::vector<double> &times() const { return t_hist_; }
   const std::vector<double> &forces() const { return f_hist_; }
   const std::vector<double> &bottomPressures() const { return pb_hist_; }
@@ -77,6 +80,10 @@ class Simulation {
   PetscErrorCode decompositionSummary();
   PetscErrorCode writeSummary();
   PetscErrorCode writeParticlesCsv();
+  // -energy_budget: the fluid's energy (kinetic + potential) now; with phase >= 0 its change
+  // since the last mark is added to that phase while t is in the coefficient window.
+  PetscErrorCode budgetMark(int phase);
+  double budget_[kPhases] = {0, 0, 0, 0}, budget_last_ = 0;
 
   MPI_Comm comm_;
   Params p_;
