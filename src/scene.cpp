@@ -103,8 +103,13 @@ void addWedge(const Params &p, ParticleStore &s) {
     const double apex_y = yk + o / cb;        // where the two offset sides meet
     const double y_top = yk + H - o;          // this layer's line under the deck
     if (apex_y > y_top) break;
-    // The keel particle stands for dp of outline, half on each side: dp cos b projected.
-    add(m, xc, apex_y, 0, -1, dp * cb);
+    // The wall particles' weights ds must tile the outline, for the force integral
+    // -sum P ds n. Side particle k projects onto its side at k dp + o tan b from the keel
+    // (the offset lines meet o / cos b above it) and stands for dp around that; the keel
+    // particle stands for the rest, [0, dp/2 + o tan b] of each side, dp (cos b + sin b)
+    // projected at o = dp/2. (Before session 8 it had dp cos b, and the strip
+    // [dp/2, dp/2 + o tan b] of each side was in no particle's weight: docs/validation.md.)
+    add(m, xc, apex_y, 0, -1, 2 * (0.5 * dp + o * tb) * cb);
     for (int k = 1;; ++k) {
       const double y = apex_y + k * dp * sb;
       if (y > y_top + kEps) break;

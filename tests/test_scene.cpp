@@ -3,9 +3,11 @@
 #include "mpswedge/scene.hpp"
 #include "test_util.hpp"
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <set>
+#include <vector>
 
 using namespace mpswedge;
 
@@ -79,6 +81,38 @@ TEST_CASE("conforming wedge: sides on offset lines, spacing dp, keel at the wate
   }
   const double side_length = (p.wedgeHeightValue() - 0.5 * p.dp - 0.5 * p.dp / cb) / std::sin(b);
   CHECK(side_walls == 1 + 2 * static_cast<int>(std::floor(side_length / p.dp + 1e-9)));
+}
+
+TEST_CASE("conforming wedge: the wall weights tile the wetted outline", "[scene]") {
+  // A uniform pressure P on the keel and the sides must push the wedge up with P times the
+  // breadth they cover: from the keel to half a spacing past the last side particle, on
+  // both sides. Each particle stands for the outline between the midpoints to its
+  // neighbours (projected on the side).
+  for (double deadrise : {30.0, 45.0, 60.0}) {
+    INFO("deadrise " << deadrise);
+    Params p = wedgeParams(Placement::Conforming);
+    p.deadrise = deadrise;
+    ParticleStore s;
+    addWedge(p, s);
+    const double b = deadrise * M_PI / 180, cb = std::cos(b), sb = std::sin(b);
+    double fy = 0, fx = 0, s_last = 0;
+    std::vector<double> along;  // outline coordinates of the right side's particles, from the keel
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      if (!s.isWall(i) || s.ny[i] >= 0) continue;  // the keel and the sides, not the deck
+      fy -= s.ds[i] * s.ny[i];
+      fx -= s.ds[i] * s.nx[i];
+      const double sx = s.x[i] - p.wedge_x, sy = s.y[i] - p.water_depth;
+      if (sx >= -1e-12) along.push_back(sx * cb + sy * sb);
+    }
+    std::sort(along.begin(), along.end());
+    s_last = along.back();
+    CHECK(fx == Approx(0).margin(1e-12));
+    CHECK(fy == Approx(2 * (s_last + 0.5 * p.dp) * cb).epsilon(1e-12));
+    // The side particles stand dp apart on the outline, and the keel's weight reaches the
+    // midpoint to the first of them.
+    for (std::size_t k = 2; k < along.size(); ++k) CHECK(along[k] - along[k - 1] == Approx(p.dp).epsilon(1e-9));
+    CHECK(along.size() >= 3);
+  }
 }
 
 TEST_CASE("lattice wedge: background-lattice points in the band below the outline", "[scene]") {
