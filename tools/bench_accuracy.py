@@ -44,7 +44,8 @@ def one(args, b, dp, ranks, g, rep):
         print(f"{key}: done", flush=True)
     s = json.load(open(summ))
     return {"b": b, "dp": dp, "ranks": ranks, "g": g, "rep": rep, "wall": s["wall_seconds"], "raw": s["force_coefficient_raw"],
-            "fit": s["force_coefficient"], "particles": s["particles"], "steps": s["steps"], "stages": stage_times(log)}
+            "fit": s["force_coefficient"], "osc": s["force_oscillation"], "energy": s.get("energy_ratio", float("nan")),
+            "particles": s["particles"], "steps": s["steps"], "stages": stage_times(log)}
 
 
 def main():
@@ -69,8 +70,8 @@ def main():
     finest = min(args.dp)
     lines = [f"Machine: {os.cpu_count()} cores. Medians of {args.repeats} repeats. Error of the raw coefficient: "
              "against the paper's Table 1 with gravity, against this sweep's finest dp without.", "",
-             "| deadrise | gravity | dp | ranks | particles | steps | wall (s) | raw C | error | fitted C | "
-             + " | ".join(STAGES) + " |", "|---" * (10 + len(STAGES)) + "|"]
+             "| deadrise | gravity | dp | ranks | particles | steps | wall (s) | raw C | error | fitted C | osc. | "
+             "energy ratio | " + " | ".join(STAGES) + " |", "|---" * (12 + len(STAGES)) + "|"]
     rows = []
     for g in args.gravity:
         for b in args.deadrise:
@@ -81,20 +82,23 @@ def main():
                     wall = statistics.median(r["wall"] for r in rr)
                     raw = statistics.median(r["raw"] for r in rr)
                     fit = statistics.median(r["fit"] for r in rr)
+                    osc = statistics.median(r["osc"] for r in rr)
+                    energy = statistics.median(r["energy"] for r in rr)
                     ref = PAPER[b] if g > 0 else ref_off
                     err = raw / ref - 1
                     st = [statistics.median(r["stages"].get(s, 0.0) for r in rr) for s in STAGES]
                     lines.append(f"| {b} | {g:g} | {dp:g} | {n} | {rr[0]['particles']} | {rr[0]['steps']} | {wall:.1f} | "
-                                 f"{raw:.4f} | {100 * err:+.1f}% | {fit:.4f} | "
+                                 f"{raw:.4f} | {100 * err:+.1f}% | {fit:.4f} | {osc:.3f} | {energy:.3f} | "
                                  + " | ".join(f"{t:.1f}" for t in st) + " |")
-                    rows.append([b, g, dp, n, rr[0]["particles"], wall, raw, err, fit] + st)
+                    rows.append([b, g, dp, n, rr[0]["particles"], wall, raw, err, fit, osc, energy] + st)
     lines += ["", "Gravity off, exact similarity values for comparison: " +
               ", ".join(f"{b} deg {EXACT[b]}" for b in args.deadrise if b in EXACT)]
     os.makedirs(args.out, exist_ok=True)
     open(os.path.join(args.out, "accuracy.md"), "w").write("\n".join(lines) + "\n")
     with open(os.path.join(args.out, "accuracy.csv"), "w", newline="") as f:
         w = csv.writer(f)
-        w.writerow(["deadrise", "gravity", "dp", "ranks", "particles", "wall_s", "raw", "error", "fitted"] + STAGES)
+        w.writerow(["deadrise", "gravity", "dp", "ranks", "particles", "wall_s", "raw", "error", "fitted", "oscillation",
+                    "energy_ratio"] + STAGES)
         w.writerows(rows)
     try:
         import matplotlib
