@@ -35,6 +35,7 @@ RunState Simulation::runState() const {
   st.fc_hist = fc_hist_;
   st.ke_hist = ke_hist_;
   st.pe_hist = pe_hist_;
+  for (int k = 0; k < kPhases; ++k) st.budget[k] = budget_[k];
   st.cell_owner = halo_.cells().owners();
   st.ranks = size;
   st.migrations_since_partition = halo_.migrationsSincePartition();
@@ -113,6 +114,7 @@ PetscErrorCode Simulation::restartFrom() {
   fc_hist_ = st.fc_hist;
   ke_hist_ = st.ke_hist;
   pe_hist_ = st.pe_hist;
+  for (int k = 0; k < kPhases; ++k) budget_[k] = st.budget[k];
   if (!t_hist_.empty()) summary_.front = front_hist_.back();
   if (rank == 0) recoverSeries(p_.output_dir, st.step, series_);
   last_snapshot_step_ = step_;

@@ -235,7 +235,7 @@ PetscErrorCode processOptions(MPI_Comm comm, Params &p) {
   PetscCall(PetscOptionsString("-restart", "resume from this HDF5 snapshot (any rank count)", "", restart, restart, sizeof(restart), NULL));
   PetscCall(PetscOptionsBool("-restart_allow_changes", "let -restart continue with physics options that differ from the snapshot's (they are listed); otherwise such a restart stops", "", p.restart_allow_changes, &p.restart_allow_changes, NULL));
   PetscCall(PetscOptionsReal("-wall_time_limit", "stop with an HDF5 checkpoint before this wall time (s), >= 0; 0: none", "", p.wall_time_limit, &p.wall_time_limit, NULL));
-  PetscCall(PetscOptionsBool("-energy_budget", "sum the fluid's energy change in each phase of the step (prediction, collisions, correction, shifting) over the coefficient window, into summary.json; costs 4 reductions per step", "", p.energy_budget, &p.energy_budget, NULL));
+  PetscCall(PetscOptionsBool("-energy_budget", "sum the fluid's energy change in each phase of the step (prediction, collisions, correction, shifting) over the coefficient window, into summary.json; costs 7 reductions per step", "", p.energy_budget, &p.energy_budget, NULL));
   PetscCall(PetscOptionsBool("-particles_csv", "write the final state of every particle to particles.csv", "", p.particles_csv, &p.particles_csv, NULL));
   PetscOptionsEnd();
   if (help) PetscFunctionReturn(PETSC_SUCCESS);

@@ -267,7 +267,9 @@ PetscErrorCode Simulation::budgetMark(int phase) {
   // The steps that take the history from its first row in the window to its last (the
   // rows energyBalance compares): so the phases sum to energy_gain_window exactly.
   const double ts = p_.scene == SceneType::Wedge ? p_.tSeparation() : 0, t_prev = (step_ - 1) * p_.dt;
-  if (phase >= 0 && t_prev >= p_.window_start * ts && t_ <= p_.window_end * ts) budget_[phase] += e - budget_last_;
+  // Step 1 starts from t = 0, which has no history row.
+  if (phase >= 0 && step_ >= 2 && t_prev >= p_.window_start * ts && t_ <= p_.window_end * ts)
+    budget_[phase] += e - budget_last_;
   budget_last_ = e;
   PetscFunctionReturn(PETSC_SUCCESS);
 }

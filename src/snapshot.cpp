@@ -17,7 +17,9 @@ namespace mpswedge {
 
 namespace {
 
-constexpr long kVersion = 2;  // 2: the history has Fy_contact and the fluid's energies
+constexpr long kVersion = 2;
+const char *const kBudgetNames[4] = {"energy_budget_predict", "energy_budget_collide", "energy_budget_correct",
+                                     "energy_budget_shift"};  // 2: the history has Fy_contact and the fluid's energies
 
 // Closes an HDF5 handle when it goes out of scope.
 struct Handle {
@@ -286,6 +288,7 @@ PetscErrorCode writeSnapshot(MPI_Comm comm, const std::string &path, const Param
     ok = ok && writeAttr(file, "step", state.step) >= 0;
     ok = ok && writeAttr(file, "time", state.t) >= 0;
     ok = ok && writeAttr(file, "ppe_iterations_total", state.ppe_iterations_total) >= 0;
+    for (int k = 0; k < 4; ++k) ok = ok && writeAttr(file, kBudgetNames[k], state.budget[k]) >= 0;
     ok = ok && writeAttr(file, "case", p.case_name) >= 0;
     for (const auto &kv : namedParams(p)) ok = ok && writeAttr(file, kv.first, kv.second) >= 0;
     for (const auto &kv : numericParams(p)) ok = ok && writeAttr(file, kv.first, kv.second) >= 0;
@@ -405,8 +408,10 @@ PetscErrorCode readSnapshot(MPI_Comm comm, const std::string &option, const std:
     RunState &st = *state;
     st = RunState{};
     PetscCheck(readAttr(file, "step", st.step) && readAttr(file, "time", st.t) &&
-                   readAttr(file, "ppe_iterations_total", st.ppe_iterations_total),
-               comm, PETSC_ERR_FILE_UNEXPECTED, "%s %s: the step or time attribute is missing", opt, file_name);
+                   readAttr(file, "ppe_iterations_total", st.ppe_iterations_total) &&
+                   readAttr(file, kBudgetNames[0], st.budget[0]) && readAttr(file, kBudgetNames[1], st.budget[1]) &&
+                   readAttr(file, kBudgetNames[2], st.budget[2]) && readAttr(file, kBudgetNames[3], st.budget[3]),
+               comm, PETSC_ERR_FILE_UNEXPECTED, "%s %s: the step, time or energy-budget attribute is missing", opt, file_name);
     const long len = datasetLength(file, "history/t");
     PetscCheck(len == st.step, comm, PETSC_ERR_FILE_UNEXPECTED, "%s %s: /history has %ld rows for step %ld", opt,
                file_name, len, st.step);

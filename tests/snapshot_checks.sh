@@ -2,7 +2,7 @@
 # Snapshot, restart and post-processing checks on one 2-rank run of wedge45 at dp 0.02.
 # Usage: snapshot_checks.sh MODE DIR MPIEXEC MPSWEDGE MPSWEDGE_POST SOURCE_DIR
 #   run            the 2-rank run with snapshots every 25 steps (the fixture)
-#   restart_same   restart at step 50 on 2 ranks: force.csv identical, byte for byte
+#   restart_same   restart at step 50 on 2 ranks: force.csv and the energy budget identical, byte for byte
 #   restart_other  restart at step 50 on 1 and on 3 ranks: Fy within 1e-6 relative
 #   restart_allowed  restart at step 50 with a changed physics option and -restart_allow_changes
 #   post           mpswedge-post reproduces force.csv within 1e-10 relative
@@ -11,7 +11,7 @@
 #   bad_restart_keeps_output  a failed -restart into a run's directory leaves its force.csv as it was
 set -euo pipefail
 mode=$1 dir=$2 mpiexec=$3 exe=$4 post=$5 src=$6
-opts=(-case wedge45 -dp 0.02 -dt 0.0008 -t_end 0.08 -ppe_ksp_rtol 1e-12 -progress_interval 1000)
+opts=(-case wedge45 -dp 0.02 -dt 0.0008 -t_end 0.08 -ppe_ksp_rtol 1e-12 -progress_interval 1000 -energy_budget)
 run() { "$mpiexec" --oversubscribe "$@"; }
 compare() {  # compare.sh A B TOL: Fy (column 3) row by row
   awk -F, -v tol="$3" 'FNR == 1 { next } NR == FNR { a[FNR] = $3; next }
@@ -29,6 +29,10 @@ case $mode in
     run -n 2 "$exe" "${opts[@]}" -restart "$dir/full/snapshots/snap_000050.h5" -output_dir "$dir/r2" > "$dir/r2.log"
     grep "restart from" "$dir/r2.log"
     cmp "$dir/full/force.csv" "$dir/r2/force.csv" && echo "restart on 2 ranks: force.csv identical to the uninterrupted run"
+    # The energy budget over the window continues across the restart (step 50 is inside it).
+    a=$(grep '"energy_budget_window"' "$dir/full/summary.json") b=$(grep '"energy_budget_window"' "$dir/r2/summary.json")
+    [ -n "$a" ] && [ "$a" = "$b" ] || { echo "energy budget differs after the restart: $a against $b"; exit 1; }
+    echo "restart on 2 ranks: energy budget identical ($a)"
     ;;
   restart_allowed)
     # The same restart with a changed physics option and -restart_allow_changes runs on and says so.

@@ -23,12 +23,17 @@ TEST_CASE("collisions with the wedge: its force is the fluid's momentum change p
   for (int k = 0; k < 3; ++k) s.add(10 + k, Kind::Wall, Body::Wedge, k * p.dp, d);
   s.add(0, Kind::Fluid, Body::None, 0.0, 0.0);
   s.add(1, Kind::Fluid, Body::None, 1.3 * p.dp, 0.1 * p.dp);
-  s.add(2, Kind::Fluid, Body::None, -0.7 * p.dp, 0.0);
+  s.add(2, Kind::Fluid, Body::None, -0.7 * p.dp, 0.1 * p.dp);
+  // A fourth, away from the others, falls onto a tank wall particle: that collision is not
+  // the wedge's.
+  s.add(3, Kind::Fluid, Body::None, 0.1, 0.0);
+  s.add(20, Kind::Wall, Body::Tank, 0.1, -0.6 * p.dp);
   s.owned = s.size();
   for (std::size_t i = 0; i < 3; ++i) s.v[i] = -V;
   s.u[3] = 0.1, s.v[3] = 0.3;
   s.u[4] = -0.2, s.v[4] = 0.5;
   s.u[5] = 0.8, s.v[5] = 0.0;
+  s.v[6] = -0.5;
   NeighbourList nb;
   REQUIRE(buildNeighbourList(s, 4.0 * p.dp, nb, 2.1 * p.dp));
   double before_x = 0, before_y = 0;
@@ -39,7 +44,8 @@ TEST_CASE("collisions with the wedge: its force is the fluid's momentum change p
   for (std::size_t i = 3; i < 6; ++i) after_x += s.u[i], after_y += s.v[i];
   const double m = p.rho * p.dp * p.dp;
   INFO("hits " << hits << ", wedge force " << fy << " N/m");
-  CHECK(hits >= 3);  // both fluid particles on the wedge, and the side pair
+  CHECK(hits >= 4);  // both fluid particles on the wedge, the pair (off the horizontal), the tank hit
+  CHECK(s.v[6] > 0);  // the tank wall stopped the fourth particle
   CHECK(fy > 0);     // the wedge comes down on the water: the water pushes it up
   // The fluid's vertical momentum change is minus the wedge's impulse; the fluid pair's
   // collision conserves momentum and moves nothing else.

@@ -42,7 +42,7 @@ TEST_CASE("wedge45 at dp 0.01: slamming coefficient against the paper", "[wedge4
   CHECK(f.samples > 50);
   // The energy bookkeeping on a whole run: over the window the fluid gains (kinetic plus
   // potential energy) about the work the wall pressures do on it. The scheme is not exactly
-  // conservative (docs/validation.md, "Energy balance": 0.85 at 30 deg, 1.00 here, 1.22 at
+  // conservative (docs/validation.md, "Energy balance": 0.84 at 30 deg, 0.95 here, 1.06 at
   // 60 deg at this resolution), so the bound is loose; a sign or factor error breaks it.
   const auto &e = sim.summary().energy;
   INFO("energy gain " << e.gain << " J/m, work of the wall pressures " << e.work_pressure << ", of collisions "

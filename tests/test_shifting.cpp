@@ -5,6 +5,8 @@
 #include "test_util.hpp"
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
 using namespace mpswedge;
 
@@ -109,7 +111,21 @@ TEST_CASE("each shift form has its own default strength; a given one is kept", "
                {"-case wedge45 -shift_scale fixed", ShiftScale::Fixed, Params::kShiftFixedDefault},
                {"-case wedge45 -shift_scale fixed -shift_coefficient 0.1", ShiftScale::Fixed, 0.1},
                {"-case wedge45 -shift_coefficient 2", ShiftScale::Velocity, 2},
-               {"-case hydrostatic", ShiftScale::Fixed, 0.2}};  // the case file sets both
+               {"-case hydrostatic", ShiftScale::Fixed, 0.2},  // the case file sets both
+               // A case file's coefficient counts as given, whatever the form's default.
+               {"-case test_out/shift_case/fixed03.case", ShiftScale::Fixed, 0.3}};
+  {
+    PetscMPIInt rank;
+    MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
+    if (rank == 0) {
+      REQUIRE(std::system("mkdir -p test_out/shift_case") == 0);
+      std::FILE *f = std::fopen("test_out/shift_case/fixed03.case", "w");
+      REQUIRE(f);
+      std::fputs("scene hydrostatic\nshift_scale fixed\nshift_coefficient 0.3\n", f);
+      std::fclose(f);
+    }
+    MPI_Barrier(PETSC_COMM_WORLD);
+  }
   for (const auto &e : cases) {
     INFO(e.opts);
     testutil::setOptions(e.opts);

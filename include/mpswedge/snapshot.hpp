@@ -24,6 +24,9 @@ struct RunState {
   long ppe_iterations_total = 0;
   // One entry per step so far, as in force.csv.
   std::vector<double> t_hist, fy_hist, fx_hist, pb_hist, front_hist, its_hist, fc_hist, ke_hist, pe_hist;
+  // -energy_budget so far: the window's energy change per phase (prediction, collisions,
+  // correction, shifting), so that a restart continues the sums.
+  double budget[4] = {0, 0, 0, 0};
   // Cell owners when the snapshot was written (used when restarting on as many ranks).
   std::vector<int> cell_owner;
   long ranks = 0, migrations_since_partition = 0;
