@@ -17,9 +17,10 @@ namespace mpswedge {
 
 namespace {
 
-constexpr long kVersion = 2;
+constexpr long kVersion = 2;  // 2: the history has Fy_contact and the fluid's energies
+// -energy_budget sums so far, one root attribute per phase (RunState::budget).
 const char *const kBudgetNames[4] = {"energy_budget_predict", "energy_budget_collide", "energy_budget_correct",
-                                     "energy_budget_shift"};  // 2: the history has Fy_contact and the fluid's energies
+                                     "energy_budget_shift"};
 
 // Closes an HDF5 handle when it goes out of scope.
 struct Handle {
@@ -407,11 +408,10 @@ PetscErrorCode readSnapshot(MPI_Comm comm, const std::string &option, const std:
   if (state) {
     RunState &st = *state;
     st = RunState{};
-    PetscCheck(readAttr(file, "step", st.step) && readAttr(file, "time", st.t) &&
-                   readAttr(file, "ppe_iterations_total", st.ppe_iterations_total) &&
-                   readAttr(file, kBudgetNames[0], st.budget[0]) && readAttr(file, kBudgetNames[1], st.budget[1]) &&
-                   readAttr(file, kBudgetNames[2], st.budget[2]) && readAttr(file, kBudgetNames[3], st.budget[3]),
-               comm, PETSC_ERR_FILE_UNEXPECTED, "%s %s: the step, time or energy-budget attribute is missing", opt, file_name);
+    bool have = readAttr(file, "step", st.step) && readAttr(file, "time", st.t) &&
+                readAttr(file, "ppe_iterations_total", st.ppe_iterations_total);
+    for (int k = 0; k < 4; ++k) have = have && readAttr(file, kBudgetNames[k], st.budget[k]);
+    PetscCheck(have, comm, PETSC_ERR_FILE_UNEXPECTED, "%s %s: the step, time or energy-budget attribute is missing", opt, file_name);
     const long len = datasetLength(file, "history/t");
     PetscCheck(len == st.step, comm, PETSC_ERR_FILE_UNEXPECTED, "%s %s: /history has %ld rows for step %ld", opt,
                file_name, len, st.step);
