@@ -46,8 +46,11 @@ PetscErrorCode PressureSolver::setup(MPI_Comm comm, WallPressure wall_rows, doub
   PetscCall(PCSetType(pc, PCHYPRE));
   PetscCall(PCHYPRESetType(pc, "boomeramg"));
   // Relative tolerance on the preconditioned residual; the previous step's pressure is the
-  // initial guess, so few iterations are needed once the flow is established.
-  PetscCall(KSPSetTolerances(ksp_, 1e-8, 1e-30, PETSC_DEFAULT, 500));
+  // initial guess, so few iterations are needed once the flow is established. 1e-6 (1e-8
+  // before session 9) moves the wedge coefficients by at most 0.4% at dp 0.01 and 0.005,
+  // far less than moving the wedge by a fraction of dp across the lattice does, for 13-16%
+  // of the run time (docs/benchmarks.md, "Session 9").
+  PetscCall(KSPSetTolerances(ksp_, 1e-6, 1e-30, PETSC_DEFAULT, 500));
   PetscCall(KSPSetInitialGuessNonzero(ksp_, PETSC_TRUE));
   // BoomerAMG defaults for these 2D particle Laplacians (about 50 entries a row), measured in
   // docs/validation.md ("PPE solver"): HMIS coarsening with ext+i interpolation, P_max 4,
