@@ -1,0 +1,101 @@
+#!/usr/bin/python3
+"""How much the force coefficient depends on where the wedge sits on the particle lattice.
+
+The water starts as a square lattice, so a wedge moved sideways by a fraction of dp meets
+a different arrangement of particles; the physics is the same (the tank walls are 1.5 m
+away). The spread of the coefficient over such offsets is a discretisation error of the
+run at that dp, which one run cannot show. For each (deadrise, gravity, dp, offset) this runs
+  mpirun -n R mpswedge -case wedgeB -dp DP -dt DT(DP) -gravity G -wedge_x C+OFF*DP -t_end auto -output_interval 0
+(dt scaled from the paper's 0.0002 s at 0.005 m, as tools/bench_accuracy.py does; C the
+tank centre of the cases, 1.5 m). Offsets are in units of dp; 0 is the cases' own placement
+(the keel between two lattice columns), 0.5 puts the keel over a column, and by symmetry
+an offset s and 1 - s are mirror images. Finished runs are kept in OUT/runs and reused.
+
+Prints and writes OUT/offsets_g<gravities>_b<deadrises>.md: every run's raw coefficient and oscillation, and per
+(deadrise, gravity, dp) the mean and spread over the offsets, the mean against the paper's
+Table 1 (gravity on) or the exact similarity value (gravity off), and the observed order
+of the means over three successive dp (p = log2(|m1 - m2| / |m2 - m3|), halving dp).
+
+  /usr/bin/python3 tools/lattice_offsets.py --dp 0.02 0.01 0.005 --gravity 9.81 0
+"""
+import argparse
+import json
+import math
+import os
+import statistics
+import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "tools"))
+from mpslog import mpirun, run_or_exit  # noqa: E402
+PAPER = {30: 15.40, 45: 4.17, 60: 1.17}
+EXACT = {30: 13.99, 45: 3.447, 60: 0.805}
+
+
+def one(args, b, g, dp, off):
+    key = f"w{b}-dp{dp:g}-g{g:g}-x{off:g}"
+    out = os.path.join(args.out, "runs", key)
+    summ = os.path.join(out, "summary.json")
+    if not os.path.exists(summ):
+        os.makedirs(out, exist_ok=True)
+        dt = 0.0002 * dp / 0.005
+        cmd = mpirun(args.ranks) + [args.exe, "-case", f"wedge{b}", "-dp", repr(dp), "-dt", repr(dt), "-gravity", repr(g),
+                                    "-wedge_x", repr(args.centre + off * dp), "-t_end", "auto", "-output_interval", "0",
+                                    "-output_dir", out, "-progress_interval", "100000"]
+        run_or_exit(cmd)
+        print(f"{key}: done", flush=True)
+    s = json.load(open(summ))
+    return s["force_coefficient_raw"], s["force_oscillation"]
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--deadrise", type=int, nargs="+", default=[30, 45, 60])
+    ap.add_argument("--dp", type=float, nargs="+", default=[0.02, 0.01, 0.005])
+    ap.add_argument("--gravity", type=float, nargs="+", default=[9.81, 0.0])
+    ap.add_argument("--offsets", type=float, nargs="+", default=[0.0, 0.25, 0.5])
+    ap.add_argument("--centre", type=float, default=1.5, help="keel x of offset 0 (m): the cases' tank centre")
+    ap.add_argument("--ranks", type=int, default=2)
+    ap.add_argument("--exe", default=os.path.join(ROOT, "build", "mpswedge"))
+    ap.add_argument("--out", default=os.path.join(ROOT, "out", "lattice-offsets"))
+    args = ap.parse_args()
+    if any(o < 0 or o > 0.5 for o in args.offsets):
+        sys.exit("--offsets: each in [0, 0.5] (units of dp; s and 1 - s are mirror images)")
+    offs = " | ".join(f"offset {o:g} dp" for o in args.offsets)
+    lines = [f"| deadrise | gravity | dp | {offs} | mean | spread (max - min) / mean | mean vs reference |",
+             "|---" * (5 + len(args.offsets)) + "|"]
+    orders = []
+    for g in args.gravity:
+        for b in args.deadrise:
+            ref = PAPER[b] if g > 0 else EXACT[b]
+            means = []
+            for dp in args.dp:
+                runs = [one(args, b, g, dp, o) for o in args.offsets]
+                raws = [r for r, _ in runs]
+                m = statistics.mean(raws)
+                means.append(m)
+                cells = " | ".join(f"{r:.4f} ({osc:.2f})" for r, osc in runs)
+                lines.append(f"| {b} | {g:g} | {dp:g} | {cells} | {m:.4f} | {100 * (max(raws) - min(raws)) / m:.1f}% | "
+                             f"{100 * (m / ref - 1):+.1f}% |")
+            for k in range(len(means) - 2):
+                d1, d2 = means[k] - means[k + 1], means[k + 1] - means[k + 2]
+                head = f"- {b} deg, gravity {g:g}, dp {args.dp[k]:g}-{args.dp[k + 2]:g}: changes {d1:+.4f}, {d2:+.4f}"
+                if d1 * d2 > 0 and abs(d2) < abs(d1):
+                    p = math.log2(abs(d1 / d2))
+                    limit = means[k + 2] - d2 / (2 ** p - 1)
+                    orders.append(f"{head}, order {p:.2f}, Richardson limit {limit:.4f} ({100 * (limit / ref - 1):+.1f}% "
+                                  f"vs {'paper' if g > 0 else 'exact'} {ref})")
+                elif d1 * d2 > 0:
+                    orders.append(f"{head}: monotone, but the change grows as dp halves: no order")
+                else:
+                    orders.append(f"{head}: not monotone: no order")
+    lines += ["", "Each cell: raw coefficient (oscillation). Reference: the paper's Table 1 MPS value with gravity, "
+              "the exact similarity value without.", "", "Observed order of the means:"] + orders
+    os.makedirs(args.out, exist_ok=True)
+    name = "offsets_g{}_b{}.md".format("-".join(f"{g:g}" for g in args.gravity), "-".join(map(str, args.deadrise)))
+    open(os.path.join(args.out, name), "w").write("\n".join(lines) + "\n")
+    print("\n".join(lines))
+
+
+if __name__ == "__main__":
+    main()
