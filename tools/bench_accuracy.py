@@ -23,9 +23,7 @@ import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "tools"))
-from mpslog import mpirun, run_or_exit, stage_times  # noqa: E402
-PAPER = {30: 15.40, 45: 4.17, 60: 1.17}
-EXACT = {30: 13.99, 45: 3.447, 60: 0.805}
+from mpslog import EXACT, PAPER_MPS, mpirun, paper_dt, run_or_exit, stage_times  # noqa: E402
 STAGES = ["Halo exchange", "Neighbour search", "Operators", "PPE assembly", "PPE solve"]
 
 
@@ -36,7 +34,7 @@ def one(args, b, dp, ranks, g, rep):
     log = os.path.join(out, "log_view.txt")
     if not (os.path.exists(summ) and os.path.exists(log)):
         os.makedirs(out, exist_ok=True)
-        dt = 0.0002 * dp / 0.005
+        dt = paper_dt(dp)
         cmd = mpirun(ranks) + \
               [args.exe, "-case", f"wedge{b}", "-dp", repr(dp), "-dt", repr(dt), "-t_end", "auto", "-gravity", repr(g),
                "-output_interval", "0", "-output_dir", out, "-log_view", ":" + log, "-progress_interval", "100000"] + args.extra
@@ -84,7 +82,7 @@ def main():
                     fit = statistics.median(r["fit"] for r in rr)
                     osc = statistics.median(r["osc"] for r in rr)
                     energy = statistics.median(r["energy"] for r in rr)
-                    ref = PAPER[b] if g > 0 else ref_off
+                    ref = PAPER_MPS[b] if g > 0 else ref_off
                     err = raw / ref - 1
                     st = [statistics.median(r["stages"].get(s, 0.0) for r in rr) for s in STAGES]
                     lines.append(f"| {b} | {g:g} | {dp:g} | {n} | {rr[0]['particles']} | {rr[0]['steps']} | {wall:.1f} | "

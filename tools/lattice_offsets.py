@@ -27,9 +27,7 @@ import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "tools"))
-from mpslog import mpirun, run_or_exit  # noqa: E402
-PAPER = {30: 15.40, 45: 4.17, 60: 1.17}
-EXACT = {30: 13.99, 45: 3.447, 60: 0.805}
+from mpslog import EXACT, PAPER_MPS, mpirun, paper_dt, run_or_exit  # noqa: E402
 
 
 def one(args, b, g, dp, off):
@@ -38,7 +36,7 @@ def one(args, b, g, dp, off):
     summ = os.path.join(out, "summary.json")
     if not os.path.exists(summ):
         os.makedirs(out, exist_ok=True)
-        dt = 0.0002 * dp / 0.005
+        dt = paper_dt(dp)
         cmd = mpirun(args.ranks) + [args.exe, "-case", f"wedge{b}", "-dp", repr(dp), "-dt", repr(dt), "-gravity", repr(g),
                                     "-wedge_x", repr(args.centre + off * dp), "-t_end", "auto", "-output_interval", "0",
                                     "-output_dir", out, "-progress_interval", "100000"]
@@ -67,7 +65,7 @@ def main():
     orders = []
     for g in args.gravity:
         for b in args.deadrise:
-            ref = PAPER[b] if g > 0 else EXACT[b]
+            ref = PAPER_MPS[b] if g > 0 else EXACT[b]
             means = []
             for dp in args.dp:
                 runs = [one(args, b, g, dp, o) for o in args.offsets]

@@ -1,8 +1,19 @@
-"""Shared by the tools: running mpswedge under mpirun, reading PETSc's -log_view output."""
+"""Shared by the tools: running mpswedge under mpirun, reading PETSc's -log_view output, the reference values."""
 import os
 import re
 import subprocess
 import sys
+
+# The paper's Table 1 MPS values (gravity on) and the exact similarity values (gravity off),
+# by deadrise: docs/references.md.
+PAPER_MPS = {30: 15.40, 45: 4.17, 60: 1.17}
+EXACT = {30: 13.99, 45: 3.447, 60: 0.805}
+
+
+def paper_dt(dp):
+    """The time step at spacing dp with the paper's Courant number: 0.0002 s at 0.005 m."""
+    return 0.0002 * dp / 0.005
+
 
 # Open MPI refuses root without these (containers, CI).
 ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")

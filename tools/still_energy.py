@@ -50,10 +50,21 @@ def main():
     ap.add_argument("--exe", default=os.path.join(ROOT, "build", "mpswedge"))
     ap.add_argument("--out", default=os.path.join(ROOT, "out", "still-energy"))
     args = ap.parse_args()
+    # Every run is read and checked before anything runs or prints.
+    need = ["window", "energy_gain_window", "work_pressure_window", "case", "dp", "dt", "gravity", "t_end"]
+    summaries = []
+    for run in args.runs:
+        path = os.path.join(run, "summary.json")
+        if not os.path.exists(path):
+            sys.exit(f"{run}: no summary.json (not a finished mpswedge run directory)")
+        s = json.load(open(path))
+        missing = [k for k in need if k not in s]
+        if missing:
+            sys.exit(f"{path}: no {', '.join(missing)} (a wedge run of session 8 or later is needed)")
+        summaries.append((run, s))
     print("| run | gravity | gain (J/m) | work (J/m) | energy ratio | still tank's gain (J/m) | ratio less the still tank |")
     print("|---|---|---|---|---|---|---|")
-    for run in args.runs:
-        s = json.load(open(os.path.join(run, "summary.json")))
+    for run, s in summaries:
         t0, t1 = s["window"]
         key = f"{os.path.basename(s['case'])}-dp{s['dp']:g}-dt{s['dt']:g}-g{s['gravity']:g}-t{s['t_end']:g}"
         still = os.path.join(args.out, key)
