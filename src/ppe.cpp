@@ -47,7 +47,7 @@ PetscErrorCode PressureSolver::setup(MPI_Comm comm, WallPressure wall_rows, doub
   PetscCall(PCHYPRESetType(pc, "boomeramg"));
   // Relative tolerance on the preconditioned residual; the previous step's pressure is the
   // initial guess, so few iterations are needed once the flow is established. 1e-6 (1e-8
-  // before session 9) moves the wedge coefficients by at most 0.4% at dp 0.01 and 0.005,
+  // before session 9) moves the wedge coefficients by at most 0.42% at dp 0.01 and 0.005,
   // far less than moving the wedge by a fraction of dp across the lattice does, for 13-16%
   // of the run time (docs/benchmarks.md, "Session 9").
   PetscCall(KSPSetTolerances(ksp_, 1e-6, 1e-30, PETSC_DEFAULT, 500));
