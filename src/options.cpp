@@ -128,7 +128,7 @@ double Params::tSeparation() const {
 namespace {
 // The names of each enum's values, in the order of the values, then the layout that
 // PetscOptionsEnum wants (enum name, prefix, NULL): one list serves the options and the names.
-const char *const kScenes[] = {"wedge", "hydrostatic", "dambreak", "SceneType", "", NULL};
+const char *const kScenes[] = {"wedge", "hydrostatic", "dambreak", "immersed", "SceneType", "", NULL};
 const char *const kPlacements[] = {"lattice", "conforming", "Placement", "", NULL};
 const char *const kWallRows[] = {"poisson", "neumann", "WallPressure", "", NULL};
 const char *const kGradients[] = {"sum", "min", "diff", "corrected", "GradientForm", "", NULL};
@@ -198,6 +198,7 @@ PetscErrorCode processOptions(MPI_Comm comm, Params &p) {
   PetscCall(PetscOptionsReal("-wedge_breadth", "wedge breadth B (m); give this or -wedge_height", "", p.wedge_breadth, &p.wedge_breadth, NULL));
   PetscCall(PetscOptionsReal("-wedge_height", "wedge height H (m); give this or -wedge_breadth", "", p.wedge_height, &p.wedge_height, NULL));
   PetscCall(PetscOptionsReal("-wedge_x", "keel x position (m); < 0: tank centre", "", p.wedge_x, &p.wedge_x, NULL));
+  PetscCall(PetscOptionsReal("-wedge_depth", "-scene immersed: the keel's depth below the still water line (m), in [2 dp, wedge height - 2 dp]; the wedge is held at rest", "", p.wedge_depth, &p.wedge_depth, NULL));
   PetscCall(PetscOptionsEnum("-placement", "wedge particle placement", "", kPlacements, placement, &placement, NULL));
   PetscCall(PetscOptionsEnum("-ppe_divergence", "divergence in the PPE source: standard (MPS operator) or density_rate (from Dn/Dt, Khayyer & Gotoh 2009)", "", kDivergences, divergence, &divergence, NULL));
   PetscCall(PetscOptionsReal("-ppe_gamma", "weight of the number-density source in the PPE, in [0, 1]", "", p.ppe_gamma, &p.ppe_gamma, NULL));
@@ -339,7 +340,10 @@ PetscErrorCode processOptions(MPI_Comm comm, Params &p) {
              (int)p.progress_interval);
 
   double u_ref = std::sqrt(2.0 * p.gravity * p.water_depth);  // free-fall speed over the depth
-  if (p.scene == SceneType::Wedge) {
+  PetscCheck(p.scene == SceneType::Immersed || p.wedge_depth == 0, comm, PETSC_ERR_USER_INPUT,
+             "-wedge_depth %g: only for -scene immersed (a wedge scene starts with the keel at the water line)",
+             p.wedge_depth);
+  if (p.hasWedge()) {
     PetscCheck(p.velocity > 0, comm, PETSC_ERR_USER_INPUT, "-velocity %g: must be > 0", p.velocity);
     PetscCheck(p.deadrise >= 5 && p.deadrise <= 80, comm, PETSC_ERR_USER_INPUT,
                "-deadrise %g: must be in [5, 80] degrees", p.deadrise);
@@ -354,6 +358,17 @@ PetscErrorCode processOptions(MPI_Comm comm, Params &p) {
                p.wedge_x, half, half, p.water_length - half);
     PetscCheck(half >= 3 * p.dp, comm, PETSC_ERR_USER_INPUT,
                "-dp %g: too coarse for a wedge of half-breadth %g m; allowed dp <= %g", p.dp, half, half / 3);
+  }
+  if (p.scene == SceneType::Immersed) {
+    const double H = p.wedgeHeightValue();
+    PetscCheck(p.wedge_depth >= 2 * p.dp && p.wedge_depth <= H - 2 * p.dp, comm, PETSC_ERR_USER_INPUT,
+               "-wedge_depth %g: allowed [%g, %g] m (2 dp below the water line to 2 dp under the deck)",
+               p.wedge_depth, 2 * p.dp, H - 2 * p.dp);
+    PetscCheck(p.wedge_depth < p.water_depth - 3 * p.dp, comm, PETSC_ERR_USER_INPUT,
+               "-wedge_depth %g: the keel would touch the tank bottom; allowed < %g m", p.wedge_depth,
+               p.water_depth - 3 * p.dp);
+  }
+  if (p.scene == SceneType::Wedge) {
     if (p.t_end_auto) p.t_end = 1.2 * p.tSeparation();
     const double keel_travel = p.velocity * p.t_end;
     PetscCheck(keel_travel < p.water_depth - 3 * p.dp, comm, PETSC_ERR_USER_INPUT,

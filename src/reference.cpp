@@ -74,4 +74,16 @@ double hydrostaticPart(double deg, double gravity, double velocity, double t) {
   return gravity * t / (velocity * std::tan(rad(deg)));
 }
 
+double stillLevelAroundWedge(double L, double keel_y, double deg, double area) {
+  // With z = y - keel_y: z^2 / tan b - L z + (area - L keel_y) = 0; the smaller root is the
+  // one that tends to (area - L keel_y) / L for a thin wedge.
+  const double tb = std::tan(rad(deg)), c = area - L * keel_y;
+  const double z = 0.5 * tb * (L - std::sqrt(L * L - 4 * c / tb));
+  return keel_y + z;
+}
+
+double wedgeBuoyancy(double rho, double gravity, double deg, double submergence) {
+  return rho * gravity * submergence * submergence / std::tan(rad(deg));
+}
+
 }  // namespace mpswedge::reference

@@ -51,19 +51,38 @@ double hashNoise(std::int64_t id, int stream) {
   return double(z >> 11) / double(1ull << 52) - 1.0;
 }
 
+double keelHeight(const Params &p) {
+  return p.water_depth - (p.scene == SceneType::Immersed ? p.wedge_depth : 0.0);
+}
+
+double wedgeClearance(const Params &p, double x, double y) {
+  const double b = p.deadrise * M_PI / 180.0, tb = std::tan(b);
+  const double ax = std::fabs(x - p.wedge_x), dy = y - keelHeight(p);
+  // Below the keel, inside the cone between the two sides' outward normals (each at b from
+  // the downward vertical), the nearest point of the outline is the keel itself.
+  if (dy <= 0 && ax <= -dy * tb) return std::hypot(ax, dy);
+  return (keelHeight(p) + ax * tb - y) * std::cos(b);  // to the nearer side, > 0 below it
+}
+
 void addWaterBlock(const Params &p, ParticleStore &s) {
   const int nx = static_cast<int>(std::floor(p.water_length / p.dp + kEps));
   const int ny = static_cast<int>(std::floor(p.water_depth / p.dp + kEps));
   const double a = p.initial_jitter * p.dp;  // -initial_jitter: a disordered start for stress tests
+  const bool immersed = p.scene == SceneType::Immersed;
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < nx; ++i) {
+      const double x = (i + 0.5) * p.dp, y = (j + 0.5) * p.dp;
+      // An immersed wedge displaces the lattice points closer than dp/2 to its outline, as the
+      // tank walls do: its wall particles stand dp/2 inside it, so no fluid particle starts
+      // nearer than dp to them.
+      if (immersed && wedgeClearance(p, x, y) < 0.5 * p.dp - kEps) continue;
       const std::int64_t id = nextId(s);
-      s.add(id, Kind::Fluid, Body::None, (i + 0.5) * p.dp + a * hashNoise(id, 1), (j + 0.5) * p.dp + a * hashNoise(id, 2));
+      s.add(id, Kind::Fluid, Body::None, x + a * hashNoise(id, 1), y + a * hashNoise(id, 2));
     }
 }
 
 void addWedge(const Params &p, ParticleStore &s) {
-  const double dp = p.dp, xc = p.wedge_x, yk = p.water_depth;
+  const double dp = p.dp, xc = p.wedge_x, yk = keelHeight(p);
   const double b = p.deadrise * M_PI / 180.0, tb = std::tan(b), cb = std::cos(b), sb = std::sin(b);
   const double H = p.wedgeHeightValue(), half = p.wedgeHalfBreadth();
   const int layers = p.wall_layers + p.dummy_layers;
@@ -125,7 +144,7 @@ void addWedge(const Params &p, ParticleStore &s) {
 void buildScene(const Params &p, ParticleStore &all) {
   addTank(p, all);
   addWaterBlock(p, all);
-  if (p.scene == SceneType::Wedge) addWedge(p, all);
+  if (p.hasWedge()) addWedge(p, all);
   all.owned = all.size();
 }
 

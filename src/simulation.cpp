@@ -94,6 +94,9 @@ PetscErrorCode Simulation::setup() {
   if (p_.dt_scaled_from.second > 0)
     PetscCall(PetscPrintf(comm_, "  dt: the case's %g s at dp %g m, scaled with -dp to keep dt/dp (give -dt to fix it)\n",
                           p_.dt_scaled_from.first, p_.dt_scaled_from.second));
+  if (p_.scene == SceneType::Immersed)
+    PetscCall(PetscPrintf(comm_, "  immersed wedge at rest: deadrise %g deg, height %g m, %s placement, keel %g m below the water line\n",
+                          p_.deadrise, p_.wedgeHeightValue(), placementName(p_.placement), p_.wedge_depth));
   if (p_.scene == SceneType::Wedge)
     PetscCall(PetscPrintf(comm_, "  wedge: deadrise %g deg, breadth %g m, height %g m, %s placement, t_sep %.4f s\n",
                           p_.deadrise, 2 * p_.wedgeHalfBreadth(), p_.wedgeHeightValue(),
@@ -405,6 +408,19 @@ PetscErrorCode Simulation::finish() {
     for (std::size_t k = pb_hist_.size() * 3 / 4; k < pb_hist_.size(); ++k, ++n) sum += pb_hist_[k];
     summary_.bottom_pressure = n ? sum / n : 0;
   }
+  if (p_.scene == SceneType::Immersed) {
+    long fluid = 0;
+    for (std::size_t i = 0; i < s_.owned; ++i) fluid += s_.isFluid(i);
+    PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &fluid, 1, MPI_LONG, MPI_SUM, comm_));
+    // The water actually placed (the lattice less what the wedge displaced) sets the level.
+    const double yk = keelHeight(p_);
+    summary_.still_level = reference::stillLevelAroundWedge(p_.tank_length, yk, p_.deadrise, fluid * p_.dp * p_.dp);
+    summary_.buoyancy = reference::wedgeBuoyancy(p_.rho, p_.gravity, p_.deadrise, summary_.still_level - yk);
+    double sum = 0;
+    int n = 0;
+    for (std::size_t k = f_hist_.size() / 2; k < f_hist_.size(); ++k, ++n) sum += f_hist_[k];
+    summary_.force_mean = n ? sum / n : 0;
+  }
   PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &summary_.shift_max_observed, 1, MPI_DOUBLE, MPI_MAX, comm_));
   PetscCall(decompositionSummary());
   PetscCall(writeSummary());
@@ -544,7 +560,16 @@ PetscErrorCode Simulation::writeSummary() {
     j.add("error_vs_exact", f.coefficient / reference::exactSimilarity(b) - 1);
     j.add("raw_error_vs_paper_mps", f.raw / reference::paperMps(b) - 1);
   }
-  const double p_expected = p_.rho * p_.gravity * p_.water_depth;
+  if (p_.scene == SceneType::Immersed) {
+    j.add("deadrise", p_.deadrise);
+    j.add("placement", std::string(placementName(p_.placement)));
+    j.add("wedge_depth", p_.wedge_depth);
+    j.add("still_level", summary_.still_level);
+    j.add("buoyancy", summary_.buoyancy);
+    j.add("force_mean_second_half", summary_.force_mean);
+    j.add("force_error_vs_buoyancy", summary_.force_mean / summary_.buoyancy - 1);
+  }
+  const double p_expected = p_.rho * p_.gravity * (p_.scene == SceneType::Immersed ? summary_.still_level : p_.water_depth);
   j.add("bottom_pressure", summary_.bottom_pressure);
   j.add("bottom_pressure_hydrostatic", p_expected);
   j.add("front", summary_.front);
@@ -568,6 +593,12 @@ PetscErrorCode Simulation::writeSummary() {
                           100 * (f.coefficient / reference::mlm(b) - 1), reference::exactSimilarity(b),
                           reference::paperMps(b), reference::wagner(b), reference::vonKarman(b)));
   }
+  if (p_.scene == SceneType::Immersed)
+    PetscCall(PetscPrintf(comm_,
+                          "wedge at rest, keel %g m below the water line: Fy %.4g N/m (mean over the second half) against "
+                          "Archimedes %.4g N/m at the still level %.5f m (error %+.2f%%)\n",
+                          p_.wedge_depth, summary_.force_mean, summary_.buoyancy, summary_.still_level,
+                          100 * (summary_.force_mean / summary_.buoyancy - 1)));
   PetscCall(PetscPrintf(comm_, "  particle ids at the end: %s (%ld particles; %ld missing, %ld duplicated)\n",
                         summary_.ids.ok() ? "identical to the start" : "CHANGED", summary_.particles_end,
                         summary_.ids.missing, summary_.ids.duplicated));

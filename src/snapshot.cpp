@@ -189,14 +189,15 @@ std::vector<std::pair<const char *, double>> numericParams(const Params &p) {
           {"dummy_layers", double(p.dummy_layers)}, {"dp", p.dp}, {"dt", p.dt}, {"t_end", p.t_end},
           {"re_density", p.re_density}, {"re_laplacian", p.re_laplacian}, {"rho", p.rho}, {"nu", p.nu},
           {"gravity", p.gravity}, {"velocity", p.velocity}, {"deadrise", p.deadrise},
-          {"wedge_half_breadth", p.scene == SceneType::Wedge ? p.wedgeHalfBreadth() : 0.0},
-          {"wedge_height", p.scene == SceneType::Wedge ? p.wedgeHeightValue() : 0.0}, {"wedge_x", p.wedge_x},
+          {"wedge_half_breadth", p.hasWedge() ? p.wedgeHalfBreadth() : 0.0},
+          {"wedge_height", p.hasWedge() ? p.wedgeHeightValue() : 0.0}, {"wedge_x", p.wedge_x},
           {"t_sep", p.scene == SceneType::Wedge ? p.tSeparation() : 0.0}, {"ppe_gamma", p.ppe_gamma},
           {"surface_alpha", p.surface_alpha}, {"surface_beta", p.surface_beta},
           {"surface_beta_low", p.surface_beta_low}, {"clamp_negative_pressure", double(p.clamp_negative_pressure)},
           {"collision_distance", p.collision_distance}, {"collision_restitution", p.collision_restitution},
           {"shift_coefficient", p.shift_coefficient}, {"shift_max", p.shift_max}, {"shift_velocity", double(p.shift_velocity)},
-          {"window_start", p.window_start}, {"window_end", p.window_end}};
+          {"window_start", p.window_start}, {"window_end", p.window_end},
+          {"wedge_depth", p.wedge_depth}};  // appended last: older snapshots compare the rest by position
 }
 
 std::vector<std::pair<const char *, std::string>> namedParams(const Params &p) {

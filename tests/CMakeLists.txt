@@ -70,6 +70,8 @@ mpswedge_bad_input(bad_placement "placement" -case wedge45 -placement staircase 
 mpswedge_bad_input(shift_too_strong "-shift_coefficient 20\\.?: must be in \\[0, 10\\] with -shift_scale velocity" -case wedge45 -shift_coefficient 20 ${OUT})
 mpswedge_bad_input(shift_too_strong_fixed "-shift_coefficient 2\\.?: must be in \\[0, 1\\] with -shift_scale fixed" -case wedge45 -shift_scale fixed -shift_coefficient 2 ${OUT})
 mpswedge_bad_input(shift_cap_zero "-shift_max 0\\.?: must be in \\(0, 0\\.5\\]" -case wedge45 -shift_max 0 ${OUT})
+mpswedge_bad_input(wedge_depth_range "-wedge_depth 0.3: allowed \\[0.04, 0.16\\] m" -case immersed60 -dp 0.02 -wedge_depth 0.3 ${OUT})
+mpswedge_bad_input(wedge_depth_not_immersed "-wedge_depth 0.05: only for -scene immersed" -case wedge45 -wedge_depth 0.05 ${OUT})
 mpswedge_bad_input(pc_lag_zero "-ppe_pc_lag 0: must be >= 1" -case wedge45 -ppe_pc_lag 0 ${OUT})
 mpswedge_bad_input(pc_lag_preonly "-ppe_pc_lag 2 with -ppe_ksp_type preonly" -case wedge45 -ppe_pc_lag 2 -ppe_ksp_type preonly ${OUT})
 

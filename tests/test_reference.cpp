@@ -52,3 +52,19 @@ TEST_CASE("separation times, hydrostatic part and tabulated data", "[reference]"
   CHECK(ref::mlm(45) / ref::exactSimilarity(45) - 1 == Approx(0.22).margin(0.005));
   CHECK(ref::mlm(60) / ref::exactSimilarity(60) - 1 == Approx(0.34).margin(0.005));
 }
+
+TEST_CASE("still level around a wedge at rest and its buoyancy", "[reference]") {
+  // The level solves L y - (y - yk)^2 / tan b = area; check the equation and the limits.
+  const double L = 1.0, yk = 0.43, area = 0.49;
+  for (double b : {30.0, 45.0, 60.0}) {
+    INFO("deadrise " << b);
+    const double tb = std::tan(b * M_PI / 180), y = ref::stillLevelAroundWedge(L, yk, b, area);
+    CHECK(L * y - (y - yk) * (y - yk) / tb == Approx(area).epsilon(1e-13));
+    CHECK(y > area / L);  // the wedge raises the level above that of the same water alone
+    // Archimedes: rho g times the triangle below the level, half-width z / tan b each side.
+    const double z = y - yk;
+    CHECK(ref::wedgeBuoyancy(1000, 9.81, b, z) == Approx(1000 * 9.81 * z * z / tb).epsilon(1e-14));
+  }
+  // A wedge whose keel stands at the level the water alone would have displaces nothing.
+  CHECK(ref::stillLevelAroundWedge(L, area / L, 60, area) == Approx(area / L).epsilon(1e-14));
+}

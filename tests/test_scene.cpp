@@ -161,3 +161,48 @@ TEST_CASE("case time step follows -dp unless -dt is given", "[scene]") {
   }
   PetscOptionsClear(NULL);
 }
+
+TEST_CASE("immersed wedge: keel at -wedge_depth, no water within dp/2 of the outline", "[scene]") {
+  Params p = wedgeParams(Placement::Conforming);
+  p.scene = SceneType::Immersed;
+  p.deadrise = 60;
+  p.tank_length = 1.0;
+  p.water_length = 1.0;
+  p.water_depth = 0.5;
+  p.wedge_x = 0.5;
+  p.wedge_depth = 0.1;
+  ParticleStore s;
+  buildScene(p, s);
+  const double yk = keelHeight(p), tb = std::tan(p.deadrise * M_PI / 180);
+  CHECK(yk == Approx(0.4));
+  int fluid = 0, removed_by_hand = 0;
+  double keel_wall_y = 1e9;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s.isFluid(i)) {
+      ++fluid;
+      CHECK(wedgeClearance(p, s.x[i], s.y[i]) >= 0.5 * p.dp - 1e-9);
+    } else if (s.isWall(i) && s.body[i] == static_cast<int>(Body::Wedge)) {
+      keel_wall_y = std::min(keel_wall_y, s.y[i]);
+      CHECK(wedgeClearance(p, s.x[i], s.y[i]) < 0);  // inside the body
+    }
+  }
+  // The keel particle stands dp/2 inside the outline, along the bisector: dp/2 / cos b above it.
+  CHECK(keel_wall_y == Approx(yk + 0.5 * p.dp / std::cos(p.deadrise * M_PI / 180)).epsilon(1e-12));
+  // Every lattice point the wedge does not displace is water, and only those: count them
+  // with the clearance written out independently (nearest point of two half-lines).
+  const int nx = static_cast<int>(std::round(p.water_length / p.dp)), ny = static_cast<int>(std::round(p.water_depth / p.dp));
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const double x = (i + 0.5) * p.dp, y = (j + 0.5) * p.dp;
+      double best = 1e9;  // distance to the union of the two sides, rays from the keel
+      for (double sgn : {-1.0, 1.0}) {
+        const double ex = sgn * std::cos(std::atan(tb)), ey = std::sin(std::atan(tb));
+        const double along = std::max(0.0, (x - p.wedge_x) * ex + (y - yk) * ey);
+        best = std::min(best, std::hypot(x - p.wedge_x - along * ex, y - yk - along * ey));
+      }
+      const bool inside = y > yk + std::fabs(x - p.wedge_x) * tb;
+      if (inside || best < 0.5 * p.dp - 1e-9) ++removed_by_hand;
+    }
+  CHECK(fluid == nx * ny - removed_by_hand);
+  CHECK(removed_by_hand > 0);
+}

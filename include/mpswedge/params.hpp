@@ -10,7 +10,9 @@
 
 namespace mpswedge {
 
-enum class SceneType { Wedge, Hydrostatic, DamBreak };
+// Immersed: the wedge held at rest with its keel -wedge_depth below the still water line, the
+// water around it still: the static check of the force integral (buoyancy).
+enum class SceneType { Wedge, Hydrostatic, DamBreak, Immersed };
 enum class Placement { Lattice, Conforming };
 // How first-kind wall particles take their pressure inside the PPE (docs/method.md).
 enum class WallPressure { Poisson = 0, Neumann = 1 };
@@ -51,6 +53,7 @@ struct Params {
 
   // Wedge: keel at the still water line at t = 0, moving down at constant velocity.
   double velocity = 1.0, deadrise = 30, wedge_breadth = 0, wedge_height = 0, wedge_x = -1;
+  double wedge_depth = 0;  // immersed scene: the keel's depth below the still water line (m)
   Placement placement = Placement::Conforming;
 
   // Pressure Poisson equation and stabilisation.
@@ -94,6 +97,7 @@ struct Params {
   double wall_time_limit = 0;
 
   // Derived by processOptions.
+  bool hasWedge() const { return scene == SceneType::Wedge || scene == SceneType::Immersed; }
   double tanb() const;
   double wedgeHalfBreadth() const;  // B / 2
   double wedgeHeightValue() const;  // H

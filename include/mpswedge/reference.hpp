@@ -29,4 +29,11 @@ double separationTime(double half_breadth, double deadrise_deg, double velocity)
 // Hydrostatic part of F / (rho V^3 t) at time t: g t / (V tan b).
 double hydrostaticPart(double deadrise_deg, double gravity, double velocity, double t);
 
+// A wedge at rest with its keel at height keel_y in a tank of inner length L holding the water
+// area `area` (per unit length): the still level y solves L y - (y - keel_y)^2 / tan b = area
+// (the water fills the tank below y less the wedge's triangle), valid while the level lies
+// between the keel and the deck. Archimedes then gives the vertical force rho g (y - keel_y)^2 / tan b.
+double stillLevelAroundWedge(double tank_length, double keel_y, double deadrise_deg, double area);
+double wedgeBuoyancy(double rho, double gravity, double deadrise_deg, double submergence);
+
 }  // namespace mpswedge::reference

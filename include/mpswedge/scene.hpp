@@ -1,7 +1,8 @@
 // The scene builder: a tank (first-kind wall particles with dummy layers behind them), a
 // water block, and for wedge scenes a wedge with either particle placement of the paper.
 // Geometric surfaces sit half a spacing outside the particle rows, so the still water line
-// (water_depth) and the wedge outline (keel at the water line at t = 0) are where the
+// (water_depth) and the wedge outline (keel at the water line at t = 0, or -wedge_depth
+// below it in the immersed scene) are where the
 // volumes the particles stand for meet.
 #pragma once
 
@@ -23,5 +24,12 @@ double hashNoise(std::int64_t id, int stream);
 void addTank(const Params &p, ParticleStore &s);
 void addWaterBlock(const Params &p, ParticleStore &s);
 void addWedge(const Params &p, ParticleStore &s);
+
+// The keel's height above the tank bottom at t = 0: the still water line, or -wedge_depth
+// below it for the immersed scene.
+double keelHeight(const Params &p);
+// Distance from (x, y) to the wedge's sides at t = 0, > 0 outside (below them), <= 0 inside;
+// valid below the deck.
+double wedgeClearance(const Params &p, double x, double y);
 
 }  // namespace mpswedge

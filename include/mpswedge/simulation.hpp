@@ -26,6 +26,9 @@ struct RunSummary {
   ForceFit fit_contact;   // the same fit of the collision force on the wedge (not in fit)
   EnergyBalance energy;   // over the coefficient window
   double bottom_pressure = 0;  // time mean over the last quarter of the run
+  // Immersed scene: the still level the water settles to around the wedge, Archimedes' force
+  // at that level, and the wedge's Fy averaged over the second half of the run.
+  double still_level = 0, buoyancy = 0, force_mean = 0;
   double front = 0;            // surge front at the end
   double cfl_max_observed = 0;  // largest fluid Courant number of the run
   double shift_max_observed = 0;  // largest particle shift of the run (units of dp; this rank until finish)
@@ -64,7 +67,7 @@ class Simulation {
 
  private:
   bool exchangeForceWanted() const {
-    return p_.scene == SceneType::Wedge && p_.pressure_gradient == GradientForm::Sum;
+    return p_.hasWedge() && p_.pressure_gradient == GradientForm::Sum;
   }
   PetscErrorCode restartFrom();    // -restart: the particles and state of a snapshot
   bool snapshotDue() const;
