@@ -6,8 +6,19 @@
 
 namespace mpswedge {
 
+double wallOutlinePressure(const ParticleStore &s, std::size_t i, double dp, double rho, double gravity,
+                           double deadrise_deg) {
+  const double p = s.p[i];
+  if (p <= 0 || gravity == 0) return p;
+  const double b = deadrise_deg * M_PI / 180, cb = std::cos(b), sb = std::sin(b);
+  const bool keel = s.nx[i] == 0 && s.ny[i] < -0.5 && std::fabs(s.ds[i] - dp * (cb + sb)) < 1e-9 * dp;
+  const double drop = keel ? 0.5 * dp / cb - 0.25 * dp * (1 + sb / cb) * sb  // y_w - y_o
+                           : -0.5 * dp * s.ny[i];
+  return p + rho * gravity * drop;
+}
+
 PetscErrorCode computeLoads(MPI_Comm comm, const ParticleStore &s, double tank_length, double dp, double rho,
-                            double gravity, Loads &loads) {
+                            double gravity, double deadrise_deg, Loads &loads) {
   PetscFunctionBeginUser;
   // fy; bottom wall pressure sum and count; first fluid row pressure sum and count. The wall
   // row sits dp/2 below the bottom and the first fluid row dp/2 above it: their mean is the
@@ -15,7 +26,8 @@ PetscErrorCode computeLoads(MPI_Comm comm, const ParticleStore &s, double tank_l
   double sums[7] = {0, 0, 0, 0, 0, 0, 0};
   double extremes[3] = {-std::numeric_limits<double>::max(), -std::numeric_limits<double>::max(), 0.0};
   for (std::size_t i = 0; i < s.owned; ++i) {
-    if (s.isWall(i) && s.body[i] == static_cast<int>(Body::Wedge)) sums[0] -= s.p[i] * s.ds[i] * s.ny[i];
+    if (s.isWall(i) && s.body[i] == static_cast<int>(Body::Wedge))
+      sums[0] -= wallOutlinePressure(s, i, dp, rho, gravity, deadrise_deg) * s.ds[i] * s.ny[i];
     const bool middle = std::fabs(s.x[i] - 0.5 * tank_length) < 0.25 * tank_length;
     if (middle && s.isWall(i) && s.body[i] == static_cast<int>(Body::Tank) && s.ny[i] > 0.5) {
       sums[1] += s.p[i];

@@ -82,12 +82,13 @@ PetscErrorCode postProcess(MPI_Comm comm, const PostOptions &opt, PostResult &re
     RunState st;
     PetscCall(readSnapshot(comm, "mpswedge-post", sn.name, s, lx, ly, info, &st));
     if (n0 == 0) n0 = latticeConstants(info.dp, info.re_density, info.re_laplacian).n0;  // same for every file
-    // The force as the solver computes it: F = -sum P ds n_y over the wedge's wall particles.
+    // The force as the solver computes it: F = -sum P_o ds n_y over the wedge's wall particles,
+    // P_o each one's pressure carried out to its stretch of the outline.
     double fy = 0;
     std::vector<double> wall, fluid;  // (x, y, p) rows
     for (std::size_t i = 0; i < s.owned; ++i) {
       if (s.isWall(i) && s.body[i] == static_cast<int>(Body::Wedge)) {
-        fy -= s.p[i] * s.ds[i] * s.ny[i];
+        fy -= wallOutlinePressure(s, i, info.dp, info.rho, info.gravity, info.deadrise) * s.ds[i] * s.ny[i];
         wall.insert(wall.end(), {s.x[i], s.y[i], s.p[i]});
       }
       if (s.isFluid(i) && s.y[i] > info.water_depth - 0.5) fluid.insert(fluid.end(), {s.x[i], s.y[i], s.n[i]});

@@ -281,7 +281,7 @@ PetscErrorCode Simulation::budgetMark(int phase) {
 PetscErrorCode Simulation::recordLoads(PetscInt iterations) {
   Loads loads;
   PetscFunctionBeginUser;
-  PetscCall(computeLoads(comm_, s_, p_.tank_length, p_.dp, p_.rho, p_.gravity, loads));
+  PetscCall(computeLoads(comm_, s_, p_.tank_length, p_.dp, p_.rho, p_.gravity, p_.deadrise, loads));
   PetscCheck(loads.fluid_ymin > -(p_.wall_layers + p_.dummy_layers) * p_.dp, comm_, PETSC_ERR_FP,
              "step %d (t = %g s): a fluid particle left the tank through the bottom (y = %g m); the run is "
              "unstable, try a smaller -dt",

@@ -25,6 +25,7 @@ mpswedge_catch_test(shifting "[shifting]" 1)
 mpswedge_catch_test(balance "[balance]" 1)
 mpswedge_catch_test(hydrostatic "[hydrostatic]" 1)
 mpswedge_catch_test(wedge45 "[wedge45]" 1)
+mpswedge_catch_test(immersed "[immersed]" 1)
 set_tests_properties(wedge45 hydrostatic PROPERTIES TIMEOUT 1200)
 # The decomposition against one rank, at 1, 2 and 3 ranks (3 oversubscribes 2 cores).
 foreach(n 1 2 3)

@@ -1,5 +1,5 @@
-// Whole runs on coarse particles: hydrostatic pressure after the water settles, and the
-// slamming coefficient of the 45 deg wedge against the paper's Table 1.
+// Whole runs on coarse particles: hydrostatic pressure after the water settles, the static
+// force on a wedge at rest, and the slamming coefficient of the 45 deg wedge against the paper's Table 1.
 #include "mpswedge/reference.hpp"
 #include "test_util.hpp"
 
@@ -27,6 +27,27 @@ TEST_CASE("hydrostatic tank: bottom pressure settles to rho g d", "[hydrostatic]
     CHECK(s.x[i] < p.tank_length);
   }
   PetscOptionsClear(NULL);
+}
+
+TEST_CASE("wedge at rest in still water: the force integral gives Archimedes' force", "[immersed]") {
+  // The static check of Fy = -sum P ds n_y with gravity: a wedge held with its keel 7-5 dp
+  // under the water, force averaged over the second half of 0.5 s, against rho g z^2 / tan b
+  // at the level the water settles to. Flatter wedges carry more of their load on pressure
+  // that varies across the wall layer: with the wall particles' own pressures, dp/2 inside
+  // the body, the force was 9% (45 deg) and 14% (30 deg) low here (docs/validation.md, "A
+  // wedge at rest").
+  for (const char *opts : {"-deadrise 30 -wedge_depth 0.1", "-deadrise 45 -wedge_depth 0.14"}) {
+    INFO(opts);
+    testutil::setOptions(std::string("-case immersed60 -dp 0.02 -t_end 0.5 -output_dir test_out/immersed "
+                                     "-progress_interval 1000 ") + opts);
+    Simulation sim(PETSC_COMM_WORLD);
+    REQUIRE(sim.run() == 0);
+    const auto &r = sim.summary();
+    INFO("Fy " << r.force_mean << " N/m, Archimedes " << r.buoyancy << " N/m, level " << r.still_level);
+    CHECK(r.still_level < sim.params().water_depth);  // the lattice points it displaced are gone
+    CHECK(r.force_mean == Approx(r.buoyancy).epsilon(0.05));
+    PetscOptionsClear(NULL);
+  }
 }
 
 TEST_CASE("wedge45 at dp 0.01: slamming coefficient against the paper", "[wedge45]") {

@@ -26,7 +26,18 @@ struct Loads {
 // wedge at constant speed, what the fluid gains is the work F V dt the wedge does on it,
 // less what the scheme dissipates (summary.json, energy_ratio).
 PetscErrorCode computeLoads(MPI_Comm comm, const ParticleStore &s, double tank_length, double dp, double rho,
-                            double gravity, Loads &loads);
+                            double gravity, double deadrise_deg, Loads &loads);
+
+// The pressure on the stretch of the wedge's outline that wall particle i stands for. The
+// particle sits inside the body, dp/2 along its normal from the outline (the conforming
+// placement; the lattice placement's band [0, dp) has that mean), and the Neumann wall rows
+// set its pressure by dP/dn = rho g.n from the fluid: the same hydrostatic rate carries it
+// out to the middle of its stretch, P_w + rho g (y_w - y_o). The keel particle stands for
+// [0, dp/2 + (dp/2) tan b] of each side (ds = dp (cos b + sin b)); its stretch's middle is
+// (dp/4)(1 + tan b) sin b above the keel, the particle (dp/2)/cos b. Dry particles (P_w <= 0)
+// stay at 0. docs/validation.md, "A wedge at rest".
+double wallOutlinePressure(const ParticleStore &s, std::size_t i, double dp, double rho, double gravity,
+                           double deadrise_deg);
 
 // Cross-check of Fy by momentum exchange: the vertical force the wedge's wall particles exert
 // on the fluid through the pressure-gradient model, with the sign reversed (Newton's third
