@@ -21,7 +21,8 @@ struct Loads {
   double potential = 0;   // potential energy of the fluid, sum rho dp^2 g y (J/m)
 };
 
-// F = -sum P ds n over the wedge's first-kind wall particles (n points into the water).
+// F = -sum P_o ds n over the wedge's first-kind wall particles (n points into the water), P_o
+// each particle's pressure carried out to its stretch of the outline (wallOutlinePressure).
 // The fluid's energies give the energy balance of the run: with the tank at rest and the
 // wedge at constant speed, what the fluid gains is the work F V dt the wedge does on it,
 // less what the scheme dissipates (summary.json, energy_ratio).
