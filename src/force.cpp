@@ -11,7 +11,7 @@ double wallOutlinePressure(const ParticleStore &s, std::size_t i, double dp, dou
   const double p = s.p[i];
   if (p <= 0 || gravity == 0) return p;
   const double b = deadrise_deg * M_PI / 180, cb = std::cos(b), sb = std::sin(b);
-  const bool keel = s.nx[i] == 0 && s.ny[i] < -0.5 && std::fabs(s.ds[i] - dp * (cb + sb)) < 1e-9 * dp;
+  const bool keel = s.nx[i] == 0 && s.ny[i] < -0.5;  // the only wedge wall normal (0, -1)
   const double drop = keel ? 0.5 * dp / cb - 0.25 * dp * (1 + sb / cb) * sb  // y_w - y_o
                            : -0.5 * dp * s.ny[i];
   return p + rho * gravity * drop;

@@ -61,7 +61,7 @@ double wedgeClearance(const Params &p, double x, double y) {
   // Below the keel, inside the cone between the two sides' outward normals (each at b from
   // the downward vertical), the nearest point of the outline is the keel itself.
   if (dy <= 0 && ax <= -dy * tb) return std::hypot(ax, dy);
-  return (keelHeight(p) + ax * tb - y) * std::cos(b);  // to the nearer side, > 0 below it
+  return (ax * tb - dy) * std::cos(b);  // to the nearer side, > 0 below it
 }
 
 void addWaterBlock(const Params &p, ParticleStore &s) {
@@ -101,7 +101,7 @@ void addWedge(const Params &p, ParticleStore &s) {
     for (int j = j0; j <= j1; ++j) {
       for (int i = i0; i <= i1; ++i) {
         const double x = (i + 0.5) * dp, y = (j + 0.5) * dp;
-        const double d_side = (y - yk - std::fabs(x - xc) * tb) * cb;
+        const double d_side = -wedgeClearance(p, x, y);  // depth inside the sides
         const double d_top = yk + H - y;
         const double d = std::min(d_side, d_top);
         if (d < -kEps || d >= layers * dp - kEps) continue;

@@ -402,12 +402,14 @@ PetscErrorCode Simulation::finish() {
     summary_.energy = energyBalance(t_hist_, f_hist_, fc_hist_, ke_hist_, pe_hist_, p_.velocity,
                                     p_.window_start * ts, p_.window_end * ts);
   }
-  {
+  // Mean of a history over its rows from `from` (a fraction of the run) to the end.
+  auto tailMean = [](const std::vector<double> &h, double from) {
+    const std::size_t k0 = static_cast<std::size_t>(h.size() * from);
     double sum = 0;
-    int n = 0;
-    for (std::size_t k = pb_hist_.size() * 3 / 4; k < pb_hist_.size(); ++k, ++n) sum += pb_hist_[k];
-    summary_.bottom_pressure = n ? sum / n : 0;
-  }
+    for (std::size_t k = k0; k < h.size(); ++k) sum += h[k];
+    return h.size() > k0 ? sum / double(h.size() - k0) : 0.0;
+  };
+  summary_.bottom_pressure = tailMean(pb_hist_, 0.75);
   if (p_.scene == SceneType::Immersed) {
     long fluid = 0;
     for (std::size_t i = 0; i < s_.owned; ++i) fluid += s_.isFluid(i);
@@ -416,10 +418,7 @@ PetscErrorCode Simulation::finish() {
     const double yk = keelHeight(p_);
     summary_.still_level = reference::stillLevelAroundWedge(p_.tank_length, yk, p_.deadrise, fluid * p_.dp * p_.dp);
     summary_.buoyancy = reference::wedgeBuoyancy(p_.rho, p_.gravity, p_.deadrise, summary_.still_level - yk);
-    double sum = 0;
-    int n = 0;
-    for (std::size_t k = f_hist_.size() / 2; k < f_hist_.size(); ++k, ++n) sum += f_hist_[k];
-    summary_.force_mean = n ? sum / n : 0;
+    summary_.force_mean = tailMean(f_hist_, 0.5);
   }
   PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &summary_.shift_max_observed, 1, MPI_DOUBLE, MPI_MAX, comm_));
   PetscCall(decompositionSummary());
