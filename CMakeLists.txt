@@ -6,7 +6,9 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
-set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
+# -fno-math-errno: no sqrt here sees a negative argument; without errno it is one instruction,
+# not a call behind a test, in every loop over neighbours (docs/benchmarks.md, "Session 11").
+set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG -fno-math-errno")
 
 find_package(MPI REQUIRED COMPONENTS C CXX)
 find_package(PkgConfig REQUIRED)

@@ -16,6 +16,7 @@ bool buildNeighbourList(const ParticleStore &s, double radius, NeighbourList &li
   list.offset.assign(owned + 1, 0);
   list.inner.assign(owned, 0);
   list.index.clear();
+  list.cell_order.clear();
   if (n == 0) return true;
   const double h = radius;
   long cxmin = 0, cxmax = 0, cymin = 0, cymax = 0;
@@ -49,6 +50,10 @@ bool buildNeighbourList(const ParticleStore &s, double radius, NeighbourList &li
   for (std::size_t c = 0; c < ncell; ++c)
     std::sort(sorted.begin() + start[c], sorted.begin() + start[c + 1],
               [&](std::uint32_t a, std::uint32_t b) { return s.id[a] < s.id[b]; });
+  list.cell_order.clear();
+  list.cell_order.reserve(owned);
+  for (const std::uint32_t j : sorted)
+    if (j < owned) list.cell_order.push_back(j);
   const double r2 = radius * radius, ri2 = list.inner_radius * list.inner_radius;
   const bool split = list.inner_radius > 0;
   list.index.reserve(owned * 56);

@@ -202,6 +202,7 @@ PetscErrorCode processOptions(MPI_Comm comm, Params &p) {
   PetscCall(PetscOptionsEnum("-placement", "wedge particle placement", "", kPlacements, placement, &placement, NULL));
   PetscCall(PetscOptionsEnum("-ppe_divergence", "divergence in the PPE source: standard (MPS operator) or density_rate (from Dn/Dt, Khayyer & Gotoh 2009)", "", kDivergences, divergence, &divergence, NULL));
   PetscCall(PetscOptionsReal("-ppe_gamma", "weight of the number-density source in the PPE, in [0, 1]", "", p.ppe_gamma, &p.ppe_gamma, NULL));
+  PetscCall(PetscOptionsReal("-ppe_gamma_dt", "time step (s) at which -ppe_gamma holds, >= 0: at another dt the density weight is ppe_gamma (dt / ppe_gamma_dt)^2, its stiffness gamma rho/dt^2 fixed, for refining dt alone; 0: ppe_gamma at every dt", "", p.ppe_gamma_dt, &p.ppe_gamma_dt, NULL));
   PetscCall(PetscOptionsReal("-ppe_pmat_radius", "build the PPE preconditioner from the Laplacian of this radius (units of dp), 0 or in [re_density, re_laplacian]; 0: from the operator", "", p.ppe_pmat_radius, &p.ppe_pmat_radius, NULL));
   PetscCall(PetscOptionsInt("-ppe_pc_lag", "build the PPE preconditioner every this many steps, >= 1 (1: every step; more: fixed numbering, surface rows held as identity rows, rebuilt early when particles change rank)", "", p.ppe_pc_lag, &p.ppe_pc_lag, NULL));
   PetscCall(PetscOptionsEnum("-wall_pressure", "wall-particle rows of the PPE: poisson (mixed source, as the fluid) or neumann (dP/dn = rho g.n)", "", kWallRows, wall_pressure, &wall_pressure, NULL));
@@ -389,6 +390,12 @@ PetscErrorCode processOptions(MPI_Comm comm, Params &p) {
              "-dt %g: unstable; allowed 0 < dt <= %g s (cfl_max %g * dp / u_ref, u_ref = %g m/s; "
              "viscous bound %g s)",
              p.dt, dt_max, p.cfl_max, u_ref, dt_max_visc);
+  PetscCheck(p.ppe_gamma_dt >= 0, comm, PETSC_ERR_USER_INPUT, "-ppe_gamma_dt %g: must be >= 0 (0: off)",
+             p.ppe_gamma_dt);
+  PetscCheck(p.densityWeight() <= 1, comm, PETSC_ERR_USER_INPUT,
+             "-ppe_gamma_dt %g: the density weight ppe_gamma (dt / ppe_gamma_dt)^2 = %g exceeds 1 at dt %g s; "
+             "allowed ppe_gamma_dt >= dt sqrt(ppe_gamma) = %g s",
+             p.ppe_gamma_dt, p.densityWeight(), p.dt, p.dt * std::sqrt(p.ppe_gamma));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 

@@ -91,16 +91,24 @@ PetscErrorCode PressureSolver::numberUnknowns(const ParticleStore &s, const Neig
   PetscFunctionBeginUser;
   global_row.assign(s.size(), -1);
   nlocal_ = 0;
+  rows_.clear();
   std::vector<std::int64_t> ids;  // lag_ > 1: the particles that hold rows
-  for (std::size_t i = 0; i < s.owned; ++i) {
+  // Rows in the neighbour list's cell order, so that buildRows merges each row's columns
+  // instead of sorting them. A preconditioner reused over steps needs the rows to stay put
+  // while particles move between cells: store order then.
+  const bool by_cell = lag_ == 1 && nb.cell_order.size() == s.owned;
+  for (std::size_t k = 0; k < s.owned; ++k) {
+    const std::size_t i = by_cell ? nb.cell_order[k] : k;
     if (!s.inPressureSystem(i)) continue;
     const bool unknown =
         !s.surface[i] && !(wall_rows_ == WallPressure::Neumann && s.isWall(i) && !touchesFluid(s, nb, c, i));
     if (lag_ > 1) {
       ids.push_back(s.id[i]);
       if (unknown) global_row[i] = nlocal_;
+      rows_.push_back(static_cast<std::uint32_t>(i));
       ++nlocal_;  // an unknown or an identity row
     } else if (unknown) {
+      rows_.push_back(static_cast<std::uint32_t>(i));
       global_row[i] = nlocal_++;
     }
   }
@@ -148,10 +156,36 @@ void PressureSolver::buildRows(const ParticleStore &s, const NeighbourList &nb, 
   rhs.clear();
   // One row's off-diagonal entries: column and position k in the value arrays (A's, and the
   // preconditioner's with in_p[k] telling whether the neighbour is within its radius).
-  // Sorting the 8-byte (column, k) pairs once serves both matrices.
-  std::vector<std::pair<PetscInt, PetscInt>> row;
+  // Ordering the 8-byte (column, k) pairs once serves both matrices.
+  using Entry = std::pair<PetscInt, PetscInt>;
+  std::vector<Entry> own, other, merged;
   std::vector<double> va, vp;
   std::vector<char> in_p;
+  // Each block's columns must increase along the row. With the cell-order numbering they
+  // already do within each part of the split row (the neighbours within re_n, then the rest;
+  // ghost columns of one neighbour rank likewise), so the two parts are merged in linear
+  // time; anything else (store order with lag_ > 1, ghosts of several ranks) is sorted.
+  auto orderPart = [&merged](std::vector<Entry> &e, std::size_t split) {
+    const auto mid = e.begin() + static_cast<long>(split);
+    if (!std::is_sorted(e.begin(), mid) || !std::is_sorted(mid, e.end())) {
+      std::sort(e.begin(), e.end());
+    } else if (split > 0 && split < e.size() && *mid < *(mid - 1)) {
+      merged.resize(e.size());
+      std::merge(e.begin(), mid, mid, e.end(), merged.begin());
+      e.swap(merged);
+    }
+  };
+  // Files an entry under its block (own: columns of this rank's rows); ordered() puts each
+  // block in column order, own_split / other_split marking where the part beyond re_n starts.
+  std::size_t own_split = 0, other_split = 0;
+  auto file = [&](PetscInt col, PetscInt k) {
+    (col >= lo && col < hi ? own : other).emplace_back(col, k);
+  };
+  auto markSplit = [&]() { own_split = own.size(), other_split = other.size(); };
+  auto ordered = [&]() {
+    orderPart(own, own_split);
+    orderPart(other, other_split);
+  };
   // Appends one entry to the block its column belongs to.
   auto put = [lo, hi](Split &x, PetscInt col, double v) {
     if (col >= lo && col < hi) {
@@ -167,7 +201,7 @@ void PressureSolver::buildRows(const ParticleStore &s, const NeighbourList &nb, 
   auto emit = [&](Split &x, PetscInt diag_col, double diag, const std::vector<double> &v,
                   const std::vector<char> *keep) {
     bool placed = false;
-    for (const auto &e : row) {
+    for (const auto &e : own) {
       if (keep && !(*keep)[e.second]) continue;
       if (!placed && e.first > diag_col) {
         put(x, diag_col, diag);
@@ -176,17 +210,19 @@ void PressureSolver::buildRows(const ParticleStore &s, const NeighbourList &nb, 
       put(x, e.first, v[e.second]);
     }
     if (!placed) put(x, diag_col, diag);
+    for (const auto &e : other)
+      if (!keep || (*keep)[e.second]) put(x, e.first, v[e.second]);
     x.di.push_back(static_cast<PetscInt>(x.dj.size()));
     x.oi.push_back(static_cast<PetscInt>(x.oj.size()));
   };
   // Identity rows (lag_ > 1: particles that are not unknowns this step) on the scale of an
   // interior Laplacian row, 4/lambda, so that they weigh like the others in the residual.
   const double unit = coef * c.n0_lap;
-  PetscInt next = lo;  // this row's global number
-  for (std::size_t i = 0; i < s.owned; ++i) {
-    if (!hasRow(s, global_row, i)) continue;
-    const PetscInt me = next++;
-    row.clear();
+  for (PetscInt r = 0; r < nlocal_; ++r) {
+    const std::size_t i = rows_[static_cast<std::size_t>(r)];
+    const PetscInt me = lo + r;
+    own.clear();
+    other.clear();
     va.clear();
     vp.clear();
     in_p.clear();
@@ -206,16 +242,19 @@ void PressureSolver::buildRows(const ParticleStore &s, const NeighbourList &nb, 
         const double a = coef * kernel(std::sqrt(r2), c.re_n);
         diag += a;
         if (global_row[j] >= 0) {
-          row.emplace_back(global_row[j], static_cast<PetscInt>(va.size()));
+          file(global_row[j], static_cast<PetscInt>(va.size()));
           va.push_back(-a);
         }
         b += a * rho_ * gravity_ * dy;  // g.(r_w - r_f) = -g (y_w - y_f) = g dy
       }
-      std::sort(row.begin(), row.end());
+      markSplit();  // one part: the neighbours within re_n
+      ordered();
       emit(m, me, diag, va, nullptr);
       if (pm) emit(*pm, me, diag, va, nullptr);  // the same row
     } else {
+      const std::size_t inner_end = nb.end(i, c.re_n);
       for (std::size_t k = nb.begin(i); k < nb.end(i); ++k) {
+        if (k == inner_end) markSplit();
         const std::size_t j = nb.index[k];
         if (!s.inPressureSystem(j)) continue;
         const double dx = s.x[j] - s.x[i], dy = s.y[j] - s.y[i], r2 = dx * dx + dy * dy;
@@ -225,14 +264,15 @@ void PressureSolver::buildRows(const ParticleStore &s, const NeighbourList &nb, 
         diag += a;  // surface neighbours: P_j = 0 (Dirichlet)
         diag_p += ap;
         if (global_row[j] >= 0) {
-          row.emplace_back(global_row[j], static_cast<PetscInt>(va.size()));
+          file(global_row[j], static_cast<PetscInt>(va.size()));
           va.push_back(-a);
           vp.push_back(-ap);
           in_p.push_back(r2 < rp2);
         }
       }
+      if (inner_end >= nb.end(i)) markSplit();  // no part beyond re_n
       b = -source[i];
-      std::sort(row.begin(), row.end());
+      ordered();
       emit(m, me, diag, va, nullptr);
       if (pm) emit(*pm, me, diag_p, vp, &in_p);
     }
@@ -307,9 +347,10 @@ PetscErrorCode PressureSolver::assemble(const ParticleStore &s, const NeighbourL
   {
     PetscScalar *xx;
     PetscCall(VecGetArray(x_, &xx));
-    PetscInt r = 0;
-    for (std::size_t i = 0; i < s.owned; ++i)
-      if (hasRow(s, global_row, i)) xx[r++] = global_row[i] >= 0 ? s.p[i] : 0;
+    for (PetscInt r = 0; r < nlocal_; ++r) {
+      const std::size_t i = rows_[static_cast<std::size_t>(r)];
+      xx[r] = global_row[i] >= 0 ? s.p[i] : 0;
+    }
     row_.assign(global_row.begin(), global_row.begin() + static_cast<long>(s.owned));
     PetscCall(VecRestoreArray(x_, &xx));
   }
@@ -338,10 +379,10 @@ PetscErrorCode PressureSolver::solve(ParticleStore &s, PressureSolveStats &stats
   }
   const PetscScalar *xx;
   PetscCall(VecGetArrayRead(x_, &xx));
-  PetscInt r = 0;
-  for (std::size_t i = 0; i < s.owned; ++i) {
-    const PetscScalar v = hasRow(s, row_, i) ? xx[r++] : 0;  // the rows of the last assembly
-    s.p[i] = row_[i] >= 0 ? v : 0;                           // identity rows: P = 0
+  std::fill(s.p.begin(), s.p.begin() + static_cast<long>(s.owned), 0.0);
+  for (PetscInt r = 0; r < nlocal_; ++r) {  // the rows of the last assembly
+    const std::size_t i = rows_[static_cast<std::size_t>(r)];
+    if (row_[i] >= 0) s.p[i] = xx[r];  // identity rows: P = 0
   }
   PetscCall(VecRestoreArrayRead(x_, &xx));
   PetscFunctionReturn(PETSC_SUCCESS);

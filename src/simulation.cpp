@@ -228,7 +228,7 @@ PetscErrorCode Simulation::pressureSource() {
   else
     velocityDivergence(s_, nb_, c_, work_a_);
   source_.resize(s_.owned);
-  const double g = p_.ppe_gamma;
+  const double g = p_.densityWeight();  // ppe_gamma, or scaled to keep gamma rho/dt^2 fixed
   for (std::size_t i = 0; i < s_.owned; ++i)
     source_[i] = (1 - g) * p_.rho / p_.dt * work_a_[i] - g * p_.rho / (p_.dt * p_.dt) * (s_.n[i] - c_.n0) / c_.n0;
   PetscFunctionReturn(PETSC_SUCCESS);
@@ -503,6 +503,8 @@ PetscErrorCode Simulation::writeSummary() {
     }
     j.add("dt_source", src);
   }
+  j.add("ppe_gamma_dt", p_.ppe_gamma_dt);
+  j.add("ppe_density_weight", p_.densityWeight());
   j.add("courant_max_observed", summary_.cfl_max_observed);
   j.add("shift_max_observed", summary_.shift_max_observed);
   j.add("t_end_source", std::string(p_.t_end_auto ? "auto: 1.2 t_sep" : "given"));

@@ -197,7 +197,7 @@ std::vector<std::pair<const char *, double>> numericParams(const Params &p) {
           {"collision_distance", p.collision_distance}, {"collision_restitution", p.collision_restitution},
           {"shift_coefficient", p.shift_coefficient}, {"shift_max", p.shift_max}, {"shift_velocity", double(p.shift_velocity)},
           {"window_start", p.window_start}, {"window_end", p.window_end},
-          {"wedge_depth", p.wedge_depth}};  // appended last: older snapshots compare the rest by position
+          {"wedge_depth", p.wedge_depth}, {"ppe_gamma_dt", p.ppe_gamma_dt}};  // appended last: older snapshots compare the rest by position
 }
 
 std::vector<std::pair<const char *, std::string>> namedParams(const Params &p) {

@@ -74,6 +74,8 @@ mpswedge_bad_input(shift_cap_zero "-shift_max 0\\.?: must be in \\(0, 0\\.5\\]" 
 mpswedge_bad_input(wedge_depth_range "-wedge_depth 0.3: allowed \\[0.04, 0.16\\] m" -case immersed60 -dp 0.02 -wedge_depth 0.3 ${OUT})
 mpswedge_bad_input(wedge_depth_not_immersed "-wedge_depth 0.05: only for -scene immersed" -case wedge45 -wedge_depth 0.05 ${OUT})
 mpswedge_bad_input(pc_lag_zero "-ppe_pc_lag 0: must be >= 1" -case wedge45 -ppe_pc_lag 0 ${OUT})
+mpswedge_bad_input(gamma_dt_negative "-ppe_gamma_dt -1\\.?: must be >= 0" -case wedge45 -ppe_gamma_dt -1 ${OUT})
+mpswedge_bad_input(gamma_dt_too_small "-ppe_gamma_dt 1e-05: the density weight .* exceeds 1 at dt 0.0002 s; allowed ppe_gamma_dt >= dt sqrt\\(ppe_gamma\\) = 2e-05 s" -case wedge45 -ppe_gamma_dt 0.00001 ${OUT})
 mpswedge_bad_input(pc_lag_preonly "-ppe_pc_lag 2 with -ppe_ksp_type preonly" -case wedge45 -ppe_pc_lag 2 -ppe_ksp_type preonly ${OUT})
 
 # Snapshots, restart and the post-processor, on one 2-rank run (the fixture).

@@ -211,6 +211,23 @@ TEST_CASE("operators and the PPE solution agree with one rank", "[decomposition]
     std::fill(s.p.begin(), s.p.end(), 0.0);
     PressureSolveStats stats;
     REQUIRE(ppe.solve(s, stats) == 0);
+    // The rows are numbered in cell order and merged, not sorted (ppe.cpp): every row of
+    // both matrices must still have its global columns strictly increasing.
+    Mat A, P;
+    REQUIRE(KSPGetOperators(ppe.ksp(), &A, &P) == 0);
+    long unsorted = 0;
+    for (Mat m : {A, P}) {
+      PetscInt lo, hi;
+      REQUIRE(MatGetOwnershipRange(m, &lo, &hi) == 0);
+      for (PetscInt r = lo; r < hi; ++r) {
+        PetscInt ncols;
+        const PetscInt *cols;
+        REQUIRE(MatGetRow(m, r, &ncols, &cols, NULL) == 0);
+        for (PetscInt q = 1; q < ncols; ++q) unsorted += cols[q] <= cols[q - 1];
+        REQUIRE(MatRestoreRow(m, r, &ncols, &cols, NULL) == 0);
+      }
+    }
+    CHECK(unsorted == 0);
     return stats.unknowns;
   };
   const PetscInt n1 = solve(PETSC_COMM_SELF, one, nb1, d1, false);

@@ -20,6 +20,10 @@ struct NeighbourList {
   std::vector<std::size_t> offset;  // owned + 1 entries
   std::vector<std::size_t> inner;   // owned entries: end of row i's part within inner_radius
   std::vector<std::uint32_t> index; // indices into the store (owned and ghost)
+  // The owned particles in the visiting order (cells row by row, each cell in id order). A
+  // numbering in this order makes every row's owned neighbours come in increasing order
+  // within each part of the split row, so the PPE rows need merging, not sorting.
+  std::vector<std::uint32_t> cell_order;
 
   std::size_t begin(std::size_t i) const { return offset[i]; }
   std::size_t end(std::size_t i) const { return offset[i + 1]; }

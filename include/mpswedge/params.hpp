@@ -58,6 +58,12 @@ struct Params {
 
   // Pressure Poisson equation and stabilisation.
   double ppe_gamma = 0.01;
+  // > 0: the time step at which ppe_gamma holds; at another dt the density weight is
+  // ppe_gamma (dt / ppe_gamma_dt)^2, so that the density term's stiffness gamma rho / dt^2
+  // stays that of ppe_gamma_dt and dt can be refined alone (docs/method.md). 0: off.
+  double ppe_gamma_dt = 0;
+  // The density weight of the PPE source at this dt.
+  double densityWeight() const { return ppe_gamma_dt > 0 ? ppe_gamma * (dt / ppe_gamma_dt) * (dt / ppe_gamma_dt) : ppe_gamma; }
   SourceDivergence ppe_divergence = SourceDivergence::Standard;
   double ppe_pmat_radius = 2.1;  // preconditioner from the Laplacian of this radius (units of dp); 0: the operator
   PetscInt ppe_pc_lag = 1;       // steps a BoomerAMG set-up serves (1: a new one every step)

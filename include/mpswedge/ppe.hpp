@@ -86,14 +86,14 @@ class PressureSolver {
   Vec b_ = nullptr, x_ = nullptr;
   PetscInt first_row_ = 0;
   std::vector<PetscInt> row_;  // global row of each owned particle in the last assembly, -1: none
+  // The owned particle (store index) of each local row, in row order: the neighbour list's
+  // cell order with lag_ 1 (each row's columns then come in increasing runs), store order
+  // with lag_ > 1 (which a preconditioner reused over steps needs: numberUnknowns).
+  std::vector<std::uint32_t> rows_;
   PetscInt lag_ = 1, since_build_ = 0;
   long builds_ = 0;
   bool same_layout_ = false;        // numberUnknowns: same rows on every rank as at the last build
   std::vector<std::int64_t> built_ids_;  // ids of the rows at the last build (lag_ > 1)
-  // True when owned particle i has a row (lag_ > 1: every fluid and wall particle).
-  bool hasRow(const ParticleStore &s, const std::vector<PetscInt> &global_row, std::size_t i) const {
-    return lag_ > 1 ? s.inPressureSystem(i) : global_row[i] >= 0;
-  }
   WallPressure wall_rows_ = WallPressure::Poisson;
   double rho_ = 1000, gravity_ = 0;
   PetscInt nlocal_ = 0;
