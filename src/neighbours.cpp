@@ -50,7 +50,6 @@ bool buildNeighbourList(const ParticleStore &s, double radius, NeighbourList &li
   for (std::size_t c = 0; c < ncell; ++c)
     std::sort(sorted.begin() + start[c], sorted.begin() + start[c + 1],
               [&](std::uint32_t a, std::uint32_t b) { return s.id[a] < s.id[b]; });
-  list.cell_order.clear();
   list.cell_order.reserve(owned);
   for (const std::uint32_t j : sorted)
     if (j < owned) list.cell_order.push_back(j);

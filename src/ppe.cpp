@@ -135,7 +135,7 @@ PetscErrorCode PressureSolver::numberUnknowns(const ParticleStore &s, const Neig
 // diagonal block (columns of this rank's rows, numbered locally) and off-diagonal block
 // (global columns). Fluid (and Poisson wall) rows are the MPS Laplacian with radius c.re_lap
 // and normalisation 2D/(n0 lambda); Neumann wall rows always use re_n and are the same in
-// both matrices. Needs numberUnknowns() first (first_row_, nlocal_).
+// both matrices. Needs numberUnknowns() first (first_row_, nlocal_, rows_).
 void PressureSolver::buildRows(const ParticleStore &s, const NeighbourList &nb, const LatticeConstants &c,
                                const std::vector<double> &source, const std::vector<PetscInt> &global_row,
                                Split &m, std::vector<PetscScalar> &rhs, Split *pm) const {

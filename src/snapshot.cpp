@@ -10,6 +10,7 @@
 #include <cmath>
 #include <limits>
 #include <cstdio>
+#include <cstring>
 #include <functional>
 #include <sstream>
 
@@ -197,7 +198,7 @@ std::vector<std::pair<const char *, double>> numericParams(const Params &p) {
           {"collision_distance", p.collision_distance}, {"collision_restitution", p.collision_restitution},
           {"shift_coefficient", p.shift_coefficient}, {"shift_max", p.shift_max}, {"shift_velocity", double(p.shift_velocity)},
           {"window_start", p.window_start}, {"window_end", p.window_end},
-          {"wedge_depth", p.wedge_depth}, {"ppe_gamma_dt", p.ppe_gamma_dt}};  // appended last: older snapshots compare the rest by position
+          {"wedge_depth", p.wedge_depth}, {"ppe_gamma_dt", p.ppe_gamma_dt}};  // added later: readSnapshot takes their defaults when missing
 }
 
 std::vector<std::pair<const char *, std::string>> namedParams(const Params &p) {
@@ -344,9 +345,14 @@ PetscErrorCode readSnapshot(MPI_Comm comm, const std::string &option, const std:
                readAttr(file, "re_density", info.re_density) && readAttr(file, "re_laplacian", info.re_laplacian) &&
                readAttr(file, "t_sep", info.t_sep) && readAttr(file, "tank_length", info.tank_length);
   PetscCheck(attrs, comm, PETSC_ERR_FILE_UNEXPECTED, "%s %s: a snapshot attribute is missing", opt, file_name);
+  // Parameters added to version 2 later: a file written before them ran with their default,
+  // which it then carries (a missing attribute of any other parameter stops the restart).
+  const auto added_later = [](const char *key) {
+    return std::strcmp(key, "wedge_depth") == 0 || std::strcmp(key, "ppe_gamma_dt") == 0;
+  };
   for (const auto &kv : numericParams(Params{})) {
-    double v;
-    attrs = attrs && readAttr(file, kv.first, v);
+    double v = kv.second;
+    attrs = attrs && (readAttr(file, kv.first, v) || added_later(kv.first));
     info.numbers.emplace_back(kv.first, v);
   }
   for (const auto &kv : namedParams(Params{})) {

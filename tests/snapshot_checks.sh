@@ -5,6 +5,7 @@
 #   restart_same   restart at step 50 on 2 ranks: force.csv and the energy budget identical, byte for byte
 #   restart_other  restart at step 50 on 1 and on 3 ranks: Fy within 1e-6 relative
 #   restart_allowed  restart at step 50 with a changed physics option and -restart_allow_changes
+#   restart_older  the same from a file without the attributes added to version 2 later
 #   post           mpswedge-post reproduces force.csv within 1e-10 relative
 #   xdmf           the XDMF parses and every dataset it names exists with its shape
 #   bad_files      prepares a truncated, a text and a foreign HDF5 file for the bad-input tests
@@ -46,6 +47,16 @@ case $mode in
       grep "restart from" "$dir/r$n.log"
       echo -n "restart on $n ranks: " && compare "$dir/full/force.csv" "$dir/r$n/force.csv" 1e-6
     done
+    ;;
+  restart_older)
+    # A snapshot written before the parameters added to version 2 later (wedge_depth,
+    # ppe_gamma_dt) restarts with their defaults and continues the same run.
+    cp "$dir/full/snapshots/snap_000050.h5" "$dir/older.h5"
+    /usr/bin/python3 -c "import h5py, sys
+f = h5py.File(sys.argv[1], 'r+')
+for k in ('wedge_depth', 'ppe_gamma_dt'): del f.attrs[k]" "$dir/older.h5"
+    run -n 2 "$exe" "${opts[@]}" -restart "$dir/older.h5" -output_dir "$dir/older" > "$dir/older.log"
+    echo -n "restart from a file without the later attributes: " && compare "$dir/full/force.csv" "$dir/older/force.csv" 1e-6
     ;;
   post)
     run -n 2 "$post" "$dir/full" | tee "$dir/post.log"
