@@ -186,32 +186,31 @@ void PressureSolver::buildRows(const ParticleStore &s, const NeighbourList &nb, 
     orderPart(own, own_split);
     orderPart(other, other_split);
   };
-  // Appends one entry to the block its column belongs to.
-  auto put = [lo, hi](Split &x, PetscInt col, double v) {
-    if (col >= lo && col < hi) {
-      x.dj.push_back(col - lo);
-      x.da.push_back(v);
-    } else {
-      x.oj.push_back(col);
-      x.oa.push_back(v);
-    }
-  };
   // Appends the row in column order with the diagonal in its place (PETSc wants each block's
-  // rows sorted); columns are distinct. `keep` null: every entry.
+  // rows sorted); columns are distinct. The entries are already filed by block (file()), so
+  // own goes to the diagonal block, local columns, and other to the off-diagonal block.
+  // `keep` null: every entry.
   auto emit = [&](Split &x, PetscInt diag_col, double diag, const std::vector<double> &v,
                   const std::vector<char> *keep) {
+    auto own_entry = [&x, lo](PetscInt col, double value) {
+      x.dj.push_back(col - lo);
+      x.da.push_back(value);
+    };
     bool placed = false;
     for (const auto &e : own) {
       if (keep && !(*keep)[e.second]) continue;
       if (!placed && e.first > diag_col) {
-        put(x, diag_col, diag);
+        own_entry(diag_col, diag);
         placed = true;
       }
-      put(x, e.first, v[e.second]);
+      own_entry(e.first, v[e.second]);
     }
-    if (!placed) put(x, diag_col, diag);
-    for (const auto &e : other)
-      if (!keep || (*keep)[e.second]) put(x, e.first, v[e.second]);
+    if (!placed) own_entry(diag_col, diag);
+    for (const auto &e : other) {
+      if (keep && !(*keep)[e.second]) continue;
+      x.oj.push_back(e.first);
+      x.oa.push_back(v[e.second]);
+    }
     x.di.push_back(static_cast<PetscInt>(x.dj.size()));
     x.oi.push_back(static_cast<PetscInt>(x.oj.size()));
   };
