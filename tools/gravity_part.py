@@ -19,11 +19,15 @@ import csv
 import json
 import math
 import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from mpslog import stretch_means  # noqa: E402
 
 
 def load(path):
-    rows = list(csv.DictReader(open(os.path.join(path, "force.csv"))))
-    return json.load(open(os.path.join(path, "summary.json"))), [(float(r["t"]), float(r["Fy"])) for r in rows]
+    rows = [{"t": float(r["t"]), "Fy": float(r["Fy"])} for r in csv.DictReader(open(os.path.join(path, "force.csv")))]
+    return json.load(open(os.path.join(path, "summary.json"))), rows
 
 
 def main():
@@ -40,31 +44,25 @@ def main():
     print("|---|---|---|---|---|---|---|")
     for b in args.deadrise:
         key = f"w{b}-dp{args.dp:g}-n{args.ranks}"
-        sg, fg = load(os.path.join(args.runs, "runs", f"{key}-g{args.gravity:g}-r0"))
-        s0, f0 = load(os.path.join(args.runs, "runs", f"{key}-g0-r0"))
-        if len(fg) != len(f0) or any(abs(a[0] - c[0]) > 1e-12 for a, c in zip(fg, f0)):
+        sg, rows = load(os.path.join(args.runs, "runs", f"{key}-g{args.gravity:g}-r0"))
+        _, rows0 = load(os.path.join(args.runs, "runs", f"{key}-g0-r0"))
+        if len(rows) != len(rows0) or any(abs(r["t"] - r0["t"]) > 1e-12 for r, r0 in zip(rows, rows0)):
             raise SystemExit(f"{key}: the two runs do not have the same steps")
         rho, V, tsep, g = 1000.0, sg["velocity"], sg["t_sep"], args.gravity
         tb = math.tan(math.radians(b))
+        for r, r0 in zip(rows, rows0):  # the force without gravity and the buoyancy, step by step
+            r["F0"] = r0["Fy"]
+            r["buoyancy"] = rho * g * (V * r["t"]) ** 2 / tb
         lo, hi = 0.2 * tsep, 0.9 * tsep
         edges = [lo + (hi - lo) * k / args.bins for k in range(args.bins + 1)]
-        whole = [0.0, 0.0, 0.0, 0.0]
+        means = {c: stretch_means(rows, edges, c) for c in ("Fy", "F0", "buoyancy")}
         for k in range(args.bins):
-            sel = [(t, a, c[1]) for (t, a), c in zip(fg, f0) if edges[k] <= t < edges[k + 1]]
-            if not sel:
-                continue
-            fgm = sum(x[1] for x in sel) / len(sel)
-            f0m = sum(x[2] for x in sel) / len(sel)
-            buoy = sum(rho * g * (V * x[0]) ** 2 / tb for x in sel) / len(sel)
-            mid = 0.5 * (edges[k] + edges[k + 1])
-            fr = V / math.sqrt(g * V * mid * tb)
-            for i, v in enumerate((fgm, f0m, buoy, 1.0)):
-                whole[i] += v * len(sel) if i < 3 else len(sel)
+            fgm, f0m, buoy = (means[c][k] for c in ("Fy", "F0", "buoyancy"))
+            fr = V / math.sqrt(g * V * 0.5 * (edges[k] + edges[k + 1]) * tb)
             print(f"| {b} | {edges[k] / tsep:.2f}-{edges[k + 1] / tsep:.2f} | {fr:.2f} | {fgm:.2f} | {f0m:.2f} | "
                   f"{buoy:.2f} | {(fgm - f0m) / buoy:.3f} |")
-        n = whole[3]
-        print(f"| {b} | whole window | - | {whole[0] / n:.2f} | {whole[1] / n:.2f} | {whole[2] / n:.2f} | "
-              f"**{(whole[0] - whole[1]) / whole[2]:.3f}** |")
+        fgm, f0m, buoy = (stretch_means(rows, [lo, hi], c)[0] for c in ("Fy", "F0", "buoyancy"))
+        print(f"| {b} | whole window | - | {fgm:.2f} | {f0m:.2f} | {buoy:.2f} | **{(fgm - f0m) / buoy:.3f}** |")
 
 
 if __name__ == "__main__":

@@ -21,21 +21,12 @@ import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "tools"))
-from mpslog import mpirun, run_or_exit  # noqa: E402
+from mpslog import mpirun, run_or_exit, stretch_means  # noqa: E402
 
 
 def key(dp, t_end, ranks, variant):
     tag = "-".join(w.lstrip("-") for w in variant.split()) or "defaults"
     return f"dp{dp:g}-t{t_end:g}-n{ranks}-{tag}"
-
-
-def stretch_means(rows, edges, column):
-    """Time means of a force.csv column over [edges[k], edges[k+1])."""
-    out = []
-    for a, b in zip(edges[:-1], edges[1:]):
-        vals = [r[column] for r in rows if a <= r["t"] < b or (b == edges[-1] and r["t"] == b)]
-        out.append(statistics.fmean(vals) if vals else float("nan"))
-    return out
 
 
 def main():

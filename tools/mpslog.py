@@ -1,6 +1,7 @@
 """Shared by the tools: running mpswedge under mpirun, reading PETSc's -log_view output, the reference values."""
 import os
 import re
+import statistics
 import subprocess
 import sys
 
@@ -58,3 +59,13 @@ def stage_times(path):
             elif times and not line.strip():
                 break
     return times
+
+
+def stretch_means(rows, edges, column):
+    """Time means of a force.csv column (rows: dicts with "t") over [edges[k], edges[k+1]),
+    the last stretch including its end."""
+    out = []
+    for a, b in zip(edges[:-1], edges[1:]):
+        vals = [r[column] for r in rows if a <= r["t"] < b or (b == edges[-1] and r["t"] == b)]
+        out.append(statistics.fmean(vals) if vals else float("nan"))
+    return out
