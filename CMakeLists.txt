@@ -6,9 +6,15 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
+# Release flags, a cache entry so that a cluster build can add its own (-march=...):
 # -fno-math-errno: no sqrt here sees a negative argument; without errno it is one instruction,
 # not a call behind a test, in every loop over neighbours (docs/benchmarks.md, "Session 11").
-set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG -fno-math-errno")
+# -O3 -fno-trapping-math: the kernel loops of the operators vectorise (the operators stage
+# about 10% shorter, "Session 12"). Neither licenses reassociation: results are bit for bit
+# those of -O2.
+set(MPSWEDGE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG -fno-math-errno -fno-trapping-math"
+    CACHE STRING "C++ flags of Release builds (no -ffast-math: results bit for bit as -O2)")
+set(CMAKE_CXX_FLAGS_RELEASE "${MPSWEDGE_CXX_FLAGS_RELEASE}")
 
 find_package(MPI REQUIRED COMPONENTS C CXX)
 find_package(PkgConfig REQUIRED)

@@ -66,6 +66,23 @@ PetscErrorCode PressureSolver::setup(MPI_Comm comm, WallPressure wall_rows, doub
     PetscCall(PetscOptionsHasName(NULL, NULL, o[0], &set));
     if (!set) PetscCall(PetscOptionsSetValue(NULL, o[0], o[1]));
   }
+  // Smoother: a forward Gauss-Seidel sweep down and a backward one up (hypre's own default;
+  // the V-cycle stays symmetric, so CG still applies) instead of PETSc's symmetric sweep both
+  // ways: half the smoothing work for 0.6 more iterations a step, the PPE solve about 14%
+  // shorter, raw coefficients within 0.06% (docs/benchmarks.md, "Session 12"). Any relax_type
+  // option on the command line replaces both.
+  const char *relax[] = {"-ppe_pc_hypre_boomeramg_relax_type_all", "-ppe_pc_hypre_boomeramg_relax_type_down",
+                         "-ppe_pc_hypre_boomeramg_relax_type_up"};
+  PetscBool relax_set = PETSC_FALSE;
+  for (const char *o : relax) {
+    PetscBool set;
+    PetscCall(PetscOptionsHasName(NULL, NULL, o, &set));
+    relax_set = relax_set || set ? PETSC_TRUE : PETSC_FALSE;
+  }
+  if (!relax_set) {
+    PetscCall(PetscOptionsSetValue(NULL, relax[1], "SOR/Jacobi"));
+    PetscCall(PetscOptionsSetValue(NULL, relax[2], "backward-SOR/Jacobi"));
+  }
   PetscCall(KSPSetFromOptions(ksp_));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -310,6 +327,10 @@ PetscErrorCode PressureSolver::assemble(const ParticleStore &s, const NeighbourL
     // preconditioner data first (KSPReset keeps the KSP and PC types and their options), so
     // that nothing refers to the split arrays below when they are refilled.
     PetscCall(KSPReset(ksp_));
+    // KSPReset also destroys the viewers that KSPSetFromOptions made (-ppe_ksp_view,
+    // -ppe_ksp_view_mat, ...), which would then never print; reading the options again
+    // remakes them (and changes nothing else: the options database is the same).
+    PetscCall(KSPSetFromOptions(ksp_));
     PetscCall(MatDestroy(&A_));
     PetscCall(MatDestroy(&P_));
     PetscCall(VecDestroy(&b_));

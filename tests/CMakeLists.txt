@@ -50,6 +50,20 @@ add_test(NAME force_history_pc_lag
                  -case wedge45 -dp 0.02 -dt 0.0008 -t_end 0.08 -ppe_ksp_rtol 1e-12)
 set_tests_properties(force_history_pc_lag PROPERTIES ENVIRONMENT "${MPIEXEC_ENV}" PROCESSORS 2 TIMEOUT 600)
 
+# -ppe_ksp_view prints the solver on every solve (the KSP is reset each step, which drops
+# PETSc's viewers unless they are made again), with the default smoother, and a relax_type
+# option on the command line replaces it.
+function(mpswedge_solver_view name pattern)
+  add_test(NAME solver_view_${name}
+           COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 $<TARGET_FILE:mpswedge> -case wedge45 -dp 0.05
+                   -t_end 0.008 -output_interval 0 -ppe_ksp_view -output_dir ${CMAKE_CURRENT_BINARY_DIR}/solver_view ${ARGN})
+  set_tests_properties(solver_view_${name} PROPERTIES ENVIRONMENT "${MPIEXEC_ENV}" PROCESSORS 2
+                       PASS_REGULAR_EXPRESSION "${pattern}" FAIL_REGULAR_EXPRESSION "PETSC ERROR")
+endfunction()
+mpswedge_solver_view(default "KSP Object: \\(ppe_\\) 2 MPI processes.*Relax down +SOR/Jacobi.*Relax up +backward-SOR/Jacobi")
+mpswedge_solver_view(relax_option "KSP Object: \\(ppe_\\) 2 MPI processes.*Relax down +Jacobi.*Relax up +Jacobi"
+                     -ppe_pc_hypre_boomeramg_relax_type_all Jacobi)
+
 # Bad input: the program must exit non-zero with a message naming the option and the range.
 function(mpswedge_bad_input name pattern)
   add_test(NAME bad_input_${name}
