@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <numeric>
+#include <string>
 #include <utility>
 
 namespace mpswedge {
@@ -84,6 +85,16 @@ PetscErrorCode PressureSolver::setup(MPI_Comm comm, WallPressure wall_rows, doub
     PetscCall(PetscOptionsSetValue(NULL, relax[2], "backward-SOR/Jacobi"));
   }
   PetscCall(KSPSetFromOptions(ksp_));
+  {
+    // Any KSP viewer option (-ppe_ksp_view, -ppe_ksp_view_mat, -ppe_ksp_converged_rate, ...):
+    // assemble() must remake the viewers after each KSPReset.
+    char *all;
+    PetscCall(PetscOptionsGetAll(NULL, &all));
+    const std::string opts = std::string(" ") + all;
+    PetscCall(PetscFree(all));
+    remake_viewers_ =
+        opts.find(" -ppe_ksp_view") != std::string::npos || opts.find(" -ppe_ksp_converged_rate") != std::string::npos;
+  }
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -329,8 +340,9 @@ PetscErrorCode PressureSolver::assemble(const ParticleStore &s, const NeighbourL
     PetscCall(KSPReset(ksp_));
     // KSPReset also destroys the viewers that KSPSetFromOptions made (-ppe_ksp_view,
     // -ppe_ksp_view_mat, ...), which would then never print; reading the options again
-    // remakes them (and changes nothing else: the options database is the same).
-    PetscCall(KSPSetFromOptions(ksp_));
+    // remakes them (and changes nothing else: the options database is the same). Only when
+    // one was given: reading every KSP and BoomerAMG option costs milliseconds a step.
+    if (remake_viewers_) PetscCall(KSPSetFromOptions(ksp_));
     PetscCall(MatDestroy(&A_));
     PetscCall(MatDestroy(&P_));
     PetscCall(VecDestroy(&b_));

@@ -92,6 +92,7 @@ class PressureSolver {
   std::vector<std::uint32_t> rows_;
   PetscInt lag_ = 1, since_build_ = 0;
   long builds_ = 0;
+  bool remake_viewers_ = false;      // a -ppe_ksp_view* option: remade after every KSPReset
   bool same_layout_ = false;        // numberUnknowns: same rows on every rank as at the last build
   std::vector<std::int64_t> built_ids_;  // ids of the rows at the last build (lag_ > 1)
   WallPressure wall_rows_ = WallPressure::Poisson;
