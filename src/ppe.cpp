@@ -69,7 +69,7 @@ PetscErrorCode PressureSolver::setup(MPI_Comm comm, WallPressure wall_rows, doub
   }
   // Smoother: a forward Gauss-Seidel sweep down and a backward one up (hypre's own default;
   // the V-cycle stays symmetric, so CG still applies) instead of PETSc's symmetric sweep both
-  // ways: half the smoothing work for 0.6 more iterations a step, the PPE solve about 14%
+  // ways: half the smoothing work for 0.5-0.7 more iterations a step, the PPE solve 10-15%
   // shorter, raw coefficients within 0.06% (docs/benchmarks.md, "Session 12"). Any relax_type
   // option on the command line replaces both.
   const char *relax[] = {"-ppe_pc_hypre_boomeramg_relax_type_all", "-ppe_pc_hypre_boomeramg_relax_type_down",
@@ -341,7 +341,8 @@ PetscErrorCode PressureSolver::assemble(const ParticleStore &s, const NeighbourL
     // KSPReset also destroys the viewers that KSPSetFromOptions made (-ppe_ksp_view,
     // -ppe_ksp_view_mat, ...), which would then never print; reading the options again
     // remakes them (and changes nothing else: the options database is the same). Only when
-    // one was given: reading every KSP and BoomerAMG option costs milliseconds a step.
+    // one was given: a run without viewers need not parse every KSP and BoomerAMG option
+    // each step.
     if (remake_viewers_) PetscCall(KSPSetFromOptions(ksp_));
     PetscCall(MatDestroy(&A_));
     PetscCall(MatDestroy(&P_));
