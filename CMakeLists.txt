@@ -13,7 +13,7 @@ endif()
 # about 10% shorter, "Session 12"). Neither licenses reassociation: results are bit for bit
 # those of -O2.
 set(MPSWEDGE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG -fno-math-errno -fno-trapping-math"
-    CACHE STRING "C++ flags of Release builds (no -ffast-math: results bit for bit as -O2)")
+    CACHE STRING "C++ flags of Release builds (no -ffast-math: results bit for bit as -O2); CMAKE_CXX_FLAGS_RELEASE is set from this")
 set(CMAKE_CXX_FLAGS_RELEASE "${MPSWEDGE_CXX_FLAGS_RELEASE}")
 
 find_package(MPI REQUIRED COMPONENTS C CXX)

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstring>
 #include <numeric>
-#include <string>
 #include <utility>
 
 namespace mpswedge {
@@ -16,6 +15,7 @@ PressureSolver::~PressureSolver() {
   (void)VecDestroy(&b_);
   (void)VecDestroy(&x_);
   (void)KSPDestroy(&ksp_);
+  (void)PetscViewerDestroy(&view_);
 }
 
 namespace {
@@ -67,34 +67,27 @@ PetscErrorCode PressureSolver::setup(MPI_Comm comm, WallPressure wall_rows, doub
     PetscCall(PetscOptionsHasName(NULL, NULL, o[0], &set));
     if (!set) PetscCall(PetscOptionsSetValue(NULL, o[0], o[1]));
   }
-  // Smoother: a forward Gauss-Seidel sweep down and a backward one up (hypre's own default;
-  // the V-cycle stays symmetric, so CG still applies) instead of PETSc's symmetric sweep both
-  // ways: half the smoothing work for 0.5-0.7 more iterations a step, the PPE solve 10-15%
-  // shorter, raw coefficients within 0.06% (docs/benchmarks.md, "Session 12"). Any relax_type
-  // option on the command line replaces both.
-  const char *relax[] = {"-ppe_pc_hypre_boomeramg_relax_type_all", "-ppe_pc_hypre_boomeramg_relax_type_down",
-                         "-ppe_pc_hypre_boomeramg_relax_type_up"};
-  PetscBool relax_set = PETSC_FALSE;
-  for (const char *o : relax) {
+  // Smoother: a forward hybrid Gauss-Seidel sweep down and a backward one up (hypre's relax
+  // types 3 and 4) instead of PETSc's symmetric sweep both ways: the V-cycle stays symmetric,
+  // so CG still applies; half the smoothing work for 0.5-0.7 more iterations a step, the PPE
+  // solve about 9% shorter, raw coefficients within 0.06% (docs/benchmarks.md, "Session 12").
+  // A relax_type option from any source (command line, case file) wins: _all replaces both
+  // directions, _down or _up its own.
+  const char *relax_all = "-ppe_pc_hypre_boomeramg_relax_type_all";
+  const char *relax[][2] = {{"-ppe_pc_hypre_boomeramg_relax_type_down", "SOR/Jacobi"},
+                            {"-ppe_pc_hypre_boomeramg_relax_type_up", "backward-SOR/Jacobi"}};
+  PetscBool all_set;
+  PetscCall(PetscOptionsHasName(NULL, NULL, relax_all, &all_set));
+  for (const auto &o : relax) {
     PetscBool set;
-    PetscCall(PetscOptionsHasName(NULL, NULL, o, &set));
-    relax_set = relax_set || set ? PETSC_TRUE : PETSC_FALSE;
-  }
-  if (!relax_set) {
-    PetscCall(PetscOptionsSetValue(NULL, relax[1], "SOR/Jacobi"));
-    PetscCall(PetscOptionsSetValue(NULL, relax[2], "backward-SOR/Jacobi"));
+    PetscCall(PetscOptionsHasName(NULL, NULL, o[0], &set));
+    if (!set && !all_set) PetscCall(PetscOptionsSetValue(NULL, o[0], o[1]));
   }
   PetscCall(KSPSetFromOptions(ksp_));
-  {
-    // Any KSP viewer option (-ppe_ksp_view, -ppe_ksp_view_mat, -ppe_ksp_converged_rate, ...):
-    // assemble() must remake the viewers after each KSPReset.
-    char *all;
-    PetscCall(PetscOptionsGetAll(NULL, &all));
-    const std::string opts = std::string(" ") + all;
-    PetscCall(PetscFree(all));
-    remake_viewers_ =
-        opts.find(" -ppe_ksp_view") != std::string::npos || opts.find(" -ppe_ksp_converged_rate") != std::string::npos;
-  }
+  // -ppe_ksp_view: KSPSolve would view the solver through the viewer KSPSetFromOptions made,
+  // but the KSPReset of every step (the unknowns change) destroys it. One viewer, made here
+  // and kept, views after every solve instead (solve()).
+  PetscCall(PetscOptionsGetViewer(comm, NULL, "ppe_", "-ksp_view", &view_, &view_format_, &view_set_));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -338,12 +331,6 @@ PetscErrorCode PressureSolver::assemble(const ParticleStore &s, const NeighbourL
     // preconditioner data first (KSPReset keeps the KSP and PC types and their options), so
     // that nothing refers to the split arrays below when they are refilled.
     PetscCall(KSPReset(ksp_));
-    // KSPReset also destroys the viewers that KSPSetFromOptions made (-ppe_ksp_view,
-    // -ppe_ksp_view_mat, ...), which would then never print; reading the options again
-    // remakes them (and changes nothing else: the options database is the same). Only when
-    // one was given: a run without viewers need not parse every KSP and BoomerAMG option
-    // each step.
-    if (remake_viewers_) PetscCall(KSPSetFromOptions(ksp_));
     PetscCall(MatDestroy(&A_));
     PetscCall(MatDestroy(&P_));
     PetscCall(VecDestroy(&b_));
@@ -399,6 +386,11 @@ PetscErrorCode PressureSolver::solve(ParticleStore &s, PressureSolveStats &stats
   PetscCall(VecGetSize(b_, &stats.unknowns));
   if (stats.unknowns > 0) {
     PetscCall(KSPSolve(ksp_, b_, x_));
+    if (view_set_) {
+      PetscCall(PetscViewerPushFormat(view_, view_format_));
+      PetscCall(KSPView(ksp_, view_));
+      PetscCall(PetscViewerPopFormat(view_));
+    }
     PetscCall(KSPGetConvergedReason(ksp_, &reason));
     PetscCall(KSPGetIterationNumber(ksp_, &stats.iterations));
     PetscCall(KSPGetResidualNorm(ksp_, &stats.residual));

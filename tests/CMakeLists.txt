@@ -50,19 +50,26 @@ add_test(NAME force_history_pc_lag
                  -case wedge45 -dp 0.02 -dt 0.0008 -t_end 0.08 -ppe_ksp_rtol 1e-12)
 set_tests_properties(force_history_pc_lag PROPERTIES ENVIRONMENT "${MPIEXEC_ENV}" PROCESSORS 2 TIMEOUT 600)
 
-# -ppe_ksp_view prints the solver on every solve (the KSP is reset each step, which drops
-# PETSc's viewers unless they are made again), with the default smoother, and a relax_type
-# option on the command line replaces it.
+# -ppe_ksp_view prints the solver after every solve (the KSP is reset each step, which drops
+# PETSc's own viewer), with the default smoother, and a relax_type option replaces it. The
+# pattern wants two views and the end-of-run line: a run that dies after the first view
+# fails (with PASS_REGULAR_EXPRESSION ctest ignores the exit code). A monitor into a file
+# alongside must not pile up over the steps (PETSc allows five monitors).
 function(mpswedge_solver_view name pattern)
+  set(dir ${CMAKE_CURRENT_BINARY_DIR}/solver_view_${name})
   add_test(NAME solver_view_${name}
            COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 $<TARGET_FILE:mpswedge> -case wedge45 -dp 0.05
-                   -t_end 0.008 -output_interval 0 -ppe_ksp_view -output_dir ${CMAKE_CURRENT_BINARY_DIR}/solver_view ${ARGN})
+                   -t_end 0.02 -output_interval 0 -ppe_ksp_view -ppe_ksp_monitor ascii:${dir}_monitor.txt
+                   -output_dir ${dir} ${ARGN})
   set_tests_properties(solver_view_${name} PROPERTIES ENVIRONMENT "${MPIEXEC_ENV}" PROCESSORS 2
-                       PASS_REGULAR_EXPRESSION "${pattern}" FAIL_REGULAR_EXPRESSION "PETSC ERROR")
+                       PASS_REGULAR_EXPRESSION "${pattern}.*KSP Object: \\(ppe_\\).*mpswedge: [0-9]+ steps in"
+                       FAIL_REGULAR_EXPRESSION "PETSC ERROR")
 endfunction()
 mpswedge_solver_view(default "KSP Object: \\(ppe_\\) 2 MPI processes.*Relax down +SOR/Jacobi.*Relax up +backward-SOR/Jacobi")
 mpswedge_solver_view(relax_option "KSP Object: \\(ppe_\\) 2 MPI processes.*Relax down +Jacobi.*Relax up +Jacobi"
                      -ppe_pc_hypre_boomeramg_relax_type_all Jacobi)
+mpswedge_solver_view(relax_down_only "Relax down +Jacobi.*Relax up +backward-SOR/Jacobi"
+                     -ppe_pc_hypre_boomeramg_relax_type_down Jacobi)
 
 # Bad input: the program must exit non-zero with a message naming the option and the range.
 function(mpswedge_bad_input name pattern)

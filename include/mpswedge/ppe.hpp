@@ -70,6 +70,9 @@ class PressureSolver {
  private:
   MPI_Comm comm_ = MPI_COMM_NULL;
   KSP ksp_ = nullptr;
+  PetscViewer view_ = nullptr;  // -ppe_ksp_view: kept over the per-step KSPReset
+  PetscViewerFormat view_format_ = PETSC_VIEWER_DEFAULT;
+  PetscBool view_set_ = PETSC_FALSE;
   // The diagonal and off-diagonal blocks of a matrix, which PETSc uses in place.
   struct Split {
     std::vector<PetscInt> di, dj, oi, oj;
@@ -92,7 +95,6 @@ class PressureSolver {
   std::vector<std::uint32_t> rows_;
   PetscInt lag_ = 1, since_build_ = 0;
   long builds_ = 0;
-  bool remake_viewers_ = false;      // a -ppe_ksp_view* option: remade after every KSPReset
   bool same_layout_ = false;        // numberUnknowns: same rows on every rank as at the last build
   std::vector<std::int64_t> built_ids_;  // ids of the rows at the last build (lag_ > 1)
   WallPressure wall_rows_ = WallPressure::Poisson;
