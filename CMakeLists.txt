@@ -9,9 +9,9 @@ endif()
 # Release flags, a cache entry so that a cluster build can add its own (-march=...):
 # -fno-math-errno: no sqrt here sees a negative argument; without errno it is one instruction,
 # not a call behind a test, in every loop over neighbours (docs/benchmarks.md, "Session 11").
-# -O3 -fno-trapping-math: the kernel loops of the operators vectorise (the operators stage
-# about 10% shorter, "Session 12"). Neither licenses reassociation: results are bit for bit
-# those of -O2.
+# -O3 -fno-trapping-math: the operators stage 0.87-0.98 of its -O2 time (-O3 vectorises loops
+# that -O2's cheap cost model leaves scalar; docs/benchmarks.md, "Session 12"). Neither
+# licenses reassociation: results are bit for bit those of -O2.
 set(MPSWEDGE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG -fno-math-errno -fno-trapping-math"
     CACHE STRING "C++ flags of Release builds (no -ffast-math: results bit for bit as -O2); CMAKE_CXX_FLAGS_RELEASE is set from this")
 set(CMAKE_CXX_FLAGS_RELEASE "${MPSWEDGE_CXX_FLAGS_RELEASE}")
