@@ -45,7 +45,6 @@ PetscErrorCode PressureSolver::setup(MPI_Comm comm, WallPressure wall_rows, doub
   PetscCall(KSPSetType(ksp_, wall_rows == WallPressure::Poisson ? KSPCG : KSPGMRES));
   PetscCall(KSPGetPC(ksp_, &pc));
   PetscCall(PCSetType(pc, PCHYPRE));
-  PetscCall(PCHYPRESetType(pc, "boomeramg"));
   // Relative tolerance on the preconditioned residual; the previous step's pressure is the
   // initial guess, so few iterations are needed once the flow is established. 1e-6 (1e-8
   // before session 9) moves the wedge coefficients by at most 0.42% at dp 0.01 and 0.005,
@@ -62,10 +61,24 @@ PetscErrorCode PressureSolver::setup(MPI_Comm comm, WallPressure wall_rows, doub
                           {"-ppe_pc_hypre_boomeramg_P_max", "4"},
                           {"-ppe_pc_hypre_boomeramg_agg_nl", "1"},
                           {"-ppe_pc_hypre_boomeramg_strong_threshold", "0.5"}};
+  std::vector<const char *> injected;  // the defaults set here, not by the user
+  // BoomerAMG as an option default, not PCHYPRESetType: once the type is set in code,
+  // PETSc no longer reads -ppe_pc_hypre_type (euclid, parasails, ...).
+  {
+    PetscBool set;
+    PetscCall(PetscOptionsHasName(NULL, NULL, "-ppe_pc_hypre_type", &set));
+    if (!set) {
+      PetscCall(PetscOptionsSetValue(NULL, "-ppe_pc_hypre_type", "boomeramg"));
+      injected.push_back("-ppe_pc_hypre_type");
+    }
+  }
   for (const auto &o : amg) {
     PetscBool set;
     PetscCall(PetscOptionsHasName(NULL, NULL, o[0], &set));
-    if (!set) PetscCall(PetscOptionsSetValue(NULL, o[0], o[1]));
+    if (!set) {
+      PetscCall(PetscOptionsSetValue(NULL, o[0], o[1]));
+      injected.push_back(o[0]);
+    }
   }
   // Smoother: a forward hybrid Gauss-Seidel sweep down and a backward one up (hypre's relax
   // types 3 and 4) instead of PETSc's symmetric sweep both ways: the V-cycle stays symmetric,
@@ -81,9 +94,25 @@ PetscErrorCode PressureSolver::setup(MPI_Comm comm, WallPressure wall_rows, doub
   for (const auto &o : relax) {
     PetscBool set;
     PetscCall(PetscOptionsHasName(NULL, NULL, o[0], &set));
-    if (!set && !all_set) PetscCall(PetscOptionsSetValue(NULL, o[0], o[1]));
+    if (!set && !all_set) {
+      PetscCall(PetscOptionsSetValue(NULL, o[0], o[1]));
+      injected.push_back(o[0]);
+    }
   }
   PetscCall(KSPSetFromOptions(ksp_));
+  {
+    // With another preconditioner (-ppe_pc_type gamg, -ppe_pc_hypre_type euclid, ...) these
+    // defaults go unused; they are withdrawn so that the unused-option check does not report
+    // options the user never gave.
+    PCType type;
+    const char *hypre_type = nullptr;
+    PetscCall(PCGetType(pc, &type));
+    PetscBool is_hypre;
+    PetscCall(PetscStrcmp(type, PCHYPRE, &is_hypre));
+    if (is_hypre) PetscCall(PCHYPREGetType(pc, &hypre_type));
+    if (!is_hypre || std::strcmp(hypre_type, "boomeramg") != 0)
+      for (const char *o : injected) PetscCall(PetscOptionsClearValue(NULL, o));
+  }
   // -ppe_ksp_view: KSPSolve would view the solver through the viewer KSPSetFromOptions made,
   // but the KSPReset of every step (the unknowns change) destroys it. One viewer, made here
   // and kept, views after every solve instead (solve()).

@@ -71,6 +71,18 @@ mpswedge_solver_view(relax_option "KSP Object: \\(ppe_\\) 2 MPI processes.*Relax
 mpswedge_solver_view(relax_down_only "Relax down +Jacobi.*Relax up +backward-SOR/Jacobi"
                      -ppe_pc_hypre_boomeramg_relax_type_down Jacobi)
 
+# Another preconditioner runs (the BoomerAMG defaults set in code are withdrawn, not reported
+# as unknown options), and -ppe_pc_hypre_type is read.
+function(mpswedge_other_pc name)
+  add_test(NAME solver_pc_${name}
+           COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 $<TARGET_FILE:mpswedge> -case wedge45 -dp 0.05
+                   -t_end 0.02 -output_interval 0 -output_dir ${CMAKE_CURRENT_BINARY_DIR}/solver_pc_${name} ${ARGN})
+  set_tests_properties(solver_pc_${name} PROPERTIES ENVIRONMENT "${MPIEXEC_ENV}" PROCESSORS 2
+                       PASS_REGULAR_EXPRESSION "mpswedge: [0-9]+ steps in" FAIL_REGULAR_EXPRESSION "PETSC ERROR")
+endfunction()
+mpswedge_other_pc(jacobi -ppe_pc_type jacobi)
+mpswedge_other_pc(parasails -ppe_pc_hypre_type parasails)
+
 # Bad input: the program must exit non-zero with a message naming the option and the range.
 function(mpswedge_bad_input name pattern)
   add_test(NAME bad_input_${name}
