@@ -55,64 +55,45 @@ PetscErrorCode PressureSolver::setup(MPI_Comm comm, WallPressure wall_rows, doub
   // BoomerAMG defaults for these 2D particle Laplacians (about 50 entries a row), measured in
   // docs/validation.md ("PPE solver"): HMIS coarsening with ext+i interpolation, P_max 4,
   // one level of aggressive coarsening and strong threshold 0.5 cut the set-up cost, which
-  // dominates because the operator changes every step. Options on the command line win.
+  // dominates because the operator changes every step.
   const char *amg[][2] = {{"-ppe_pc_hypre_boomeramg_coarsen_type", "HMIS"},
                           {"-ppe_pc_hypre_boomeramg_interp_type", "ext+i"},
                           {"-ppe_pc_hypre_boomeramg_P_max", "4"},
                           {"-ppe_pc_hypre_boomeramg_agg_nl", "1"},
                           {"-ppe_pc_hypre_boomeramg_strong_threshold", "0.5"}};
-  std::vector<const char *> injected;  // the defaults set here, not by the user
-  // BoomerAMG as an option default, not PCHYPRESetType: once the type is set in code,
-  // PETSc no longer reads -ppe_pc_hypre_type (euclid, parasails, ...).
-  {
-    PetscBool set;
-    PetscCall(PetscOptionsHasName(NULL, NULL, "-ppe_pc_hypre_type", &set));
-    if (!set) {
-      PetscCall(PetscOptionsSetValue(NULL, "-ppe_pc_hypre_type", "boomeramg"));
-      injected.push_back("-ppe_pc_hypre_type");
-    }
-  }
-  for (const auto &o : amg) {
-    PetscBool set;
-    PetscCall(PetscOptionsHasName(NULL, NULL, o[0], &set));
-    if (!set) {
-      PetscCall(PetscOptionsSetValue(NULL, o[0], o[1]));
-      injected.push_back(o[0]);
-    }
-  }
-  // Smoother: a forward hybrid Gauss-Seidel sweep down and a backward one up (hypre's relax
-  // types 3 and 4) instead of PETSc's symmetric sweep both ways: the V-cycle stays symmetric,
-  // so CG still applies; half the smoothing work for 0.5-0.7 more iterations a step, the PPE
-  // solve about 9% shorter, raw coefficients within 0.06% (docs/benchmarks.md, "Session 12").
-  // A relax_type option from any source (command line, case file) wins: _all replaces both
-  // directions, _down or _up its own.
-  const char *relax_all = "-ppe_pc_hypre_boomeramg_relax_type_all";
-  const char *relax[][2] = {{"-ppe_pc_hypre_boomeramg_relax_type_down", "SOR/Jacobi"},
-                            {"-ppe_pc_hypre_boomeramg_relax_type_up", "backward-SOR/Jacobi"}};
-  PetscBool all_set;
-  PetscCall(PetscOptionsHasName(NULL, NULL, relax_all, &all_set));
-  for (const auto &o : relax) {
-    PetscBool set;
-    PetscCall(PetscOptionsHasName(NULL, NULL, o[0], &set));
-    if (!set && !all_set) {
-      PetscCall(PetscOptionsSetValue(NULL, o[0], o[1]));
-      injected.push_back(o[0]);
+  // The defaults below are BoomerAMG's: set only when BoomerAMG is the preconditioner (the
+  // default, or -ppe_pc_type hypre with -ppe_pc_hypre_type boomeramg). With another one they
+  // are left out, so that a BoomerAMG option the user gives then is reported as unused.
+  char pc_type[64] = PCHYPRE, hypre_type[64] = "boomeramg";
+  PetscCall(PetscOptionsGetString(NULL, "ppe_", "-pc_type", pc_type, sizeof pc_type, NULL));
+  PetscCall(PetscOptionsGetString(NULL, "ppe_", "-pc_hypre_type", hypre_type, sizeof hypre_type, NULL));
+  if (std::strcmp(pc_type, PCHYPRE) == 0 && std::strcmp(hypre_type, "boomeramg") == 0) {
+    // An option default unless some source (command line, case file) gave the option.
+    auto setDefault = [](const char *name, const char *value) -> PetscErrorCode {
+      PetscBool set;
+      PetscFunctionBeginUser;
+      PetscCall(PetscOptionsHasName(NULL, NULL, name, &set));
+      if (!set) PetscCall(PetscOptionsSetValue(NULL, name, value));
+      PetscFunctionReturn(PETSC_SUCCESS);
+    };
+    // BoomerAMG as an option default, not PCHYPRESetType: once the type is set in code,
+    // PETSc no longer reads -ppe_pc_hypre_type (euclid, parasails, ...).
+    PetscCall(setDefault("-ppe_pc_hypre_type", "boomeramg"));
+    for (const auto &o : amg) PetscCall(setDefault(o[0], o[1]));
+    // Smoother: a forward hybrid Gauss-Seidel sweep down and a backward one up (hypre's relax
+    // types 3 and 4) instead of PETSc's symmetric sweep both ways: the V-cycle stays
+    // symmetric, so CG still applies; half the smoothing work for 0.5-0.7 more iterations a
+    // step, the PPE solve about 9% shorter, raw coefficients within 0.06%
+    // (docs/benchmarks.md, "Session 12"). A relax_type option from any source wins: _all
+    // replaces both directions, _down or _up its own.
+    PetscBool all_set;
+    PetscCall(PetscOptionsHasName(NULL, NULL, "-ppe_pc_hypre_boomeramg_relax_type_all", &all_set));
+    if (!all_set) {
+      PetscCall(setDefault("-ppe_pc_hypre_boomeramg_relax_type_down", "SOR/Jacobi"));
+      PetscCall(setDefault("-ppe_pc_hypre_boomeramg_relax_type_up", "backward-SOR/Jacobi"));
     }
   }
   PetscCall(KSPSetFromOptions(ksp_));
-  {
-    // With another preconditioner (-ppe_pc_type gamg, -ppe_pc_hypre_type euclid, ...) these
-    // defaults go unused; they are withdrawn so that the unused-option check does not report
-    // options the user never gave.
-    PCType type;
-    const char *hypre_type = nullptr;
-    PetscCall(PCGetType(pc, &type));
-    PetscBool is_hypre;
-    PetscCall(PetscStrcmp(type, PCHYPRE, &is_hypre));
-    if (is_hypre) PetscCall(PCHYPREGetType(pc, &hypre_type));
-    if (!is_hypre || std::strcmp(hypre_type, "boomeramg") != 0)
-      for (const char *o : injected) PetscCall(PetscOptionsClearValue(NULL, o));
-  }
   // -ppe_ksp_view: KSPSolve would view the solver through the viewer KSPSetFromOptions made,
   // but the KSPReset of every step (the unknowns change) destroys it. One viewer, made here
   // and kept, views after every solve instead (solve()).

@@ -94,6 +94,8 @@ set(OUT -output_dir ${CMAKE_CURRENT_BINARY_DIR}/bad_input_out)
 mpswedge_bad_input(unknown_case "-case nosuchcase: no such case file; allowed: .*wedge45" -case nosuchcase ${OUT})
 mpswedge_bad_input(no_case "-case is required" ${OUT})
 mpswedge_bad_input(misspelt_option "unknown option\\(s\\): -dpp " -case wedge45 -dpp 0.02 ${OUT})
+# A BoomerAMG option with another preconditioner is unused: reported, not silently dropped.
+mpswedge_bad_input(boomeramg_option_other_pc "unknown option\\(s\\): -ppe_pc_hypre_boomeramg_P_max " -case wedge45 -dp 0.05 -ppe_pc_type jacobi -ppe_pc_hypre_boomeramg_P_max 2 ${OUT})
 mpswedge_bad_input(misspelt_solver_option "unknown option\\(s\\): -ppe_ksp_rtoll " -case wedge45 -dp 0.05 -ppe_ksp_rtoll 1e-6 ${OUT})
 mpswedge_bad_input(dp_zero "-dp 0\\.?: the particle spacing must be > 0" -case wedge45 -dp 0 ${OUT})
 mpswedge_bad_input(dp_negative "-dp -0\\.01: the particle spacing must be > 0" -case wedge45 -dp -0.01 ${OUT})
