@@ -399,6 +399,32 @@ PetscErrorCode processOptions(MPI_Comm comm, Params &p) {
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+namespace {
+// The options of the ppe_ solver that PETSc 3.18 reads in KSPSolve, not in KSPSetFromOptions
+// (KSPSolve's manual page): -ppe_ksp_view_pre, -ppe_ksp_view_mat, ..., -ppe_ksp_converged_reason.
+bool isSolveTimeOption(const std::string &key) {
+  static const char *const solve_time[] = {"view_pre",
+                                           "view_mat",
+                                           "view_pmat",
+                                           "view_rhs",
+                                           "view_solution",
+                                           "view_mat_explicit",
+                                           "view_preconditioned_operator_explicit",
+                                           "view_eigenvalues",
+                                           "view_eigenvalues_explicit",
+                                           "view_singularvalues",
+                                           "view_final_residual",
+                                           "view_final_residual_vecs",
+                                           "view_diagonal_scale",
+                                           "converged_reason",
+                                           "converged_rate"};
+  const std::string prefix = "ppe_ksp_";
+  if (key.rfind(prefix, 0) != 0) return false;
+  const std::string rest = key.substr(prefix.size());
+  return std::any_of(std::begin(solve_time), std::end(solve_time), [&](const char *o) { return rest == o; });
+}
+}  // namespace
+
 PetscErrorCode checkUnusedOptions(MPI_Comm comm, PetscBool after_first_solve) {
   PetscInt n;
   char **names, **values;
@@ -407,9 +433,11 @@ PetscErrorCode checkUnusedOptions(MPI_Comm comm, PetscBool after_first_solve) {
   std::string bad;
   for (PetscInt i = 0; i < n; ++i) {
     const std::string key = names[i];
-    // KSP reads some of its options only inside KSPSolve (-ppe_ksp_view, -ppe_ksp_converged_reason):
-    // those are checked once the first solve has run.
-    if (!after_first_solve && key.rfind("ppe_", 0) == 0) continue;
+    // KSP reads a few of its options only inside KSPSolve (the -ksp_view_* viewers,
+    // -ksp_converged_reason): those alone wait for the first solve. Every other solver option
+    // (KSP, PC, BoomerAMG) was read by KSPSetFromOptions in the set-up, so a misspelt one stops
+    // the run here, before the output directory is made.
+    if (!after_first_solve && isSolveTimeOption(key)) continue;
     auto it = g_case_keys.find(key);
     bad += "-" + key + (it != g_case_keys.end() ? " (in case file " + it->second + ")" : "") + " ";
   }

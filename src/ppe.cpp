@@ -404,10 +404,19 @@ PetscErrorCode PressureSolver::solve(ParticleStore &s, PressureSolveStats &stats
     PetscCall(KSPGetConvergedReason(ksp_, &reason));
     PetscCall(KSPGetIterationNumber(ksp_, &stats.iterations));
     PetscCall(KSPGetResidualNorm(ksp_, &stats.residual));
+    // CG on the non-symmetric matrix of Neumann wall rows (the default walls) breaks down
+    // as indefinite: say so, rather than leave the user to suspect the time step.
+    PetscBool cg;
+    PetscCall(PetscObjectTypeCompare((PetscObject)ksp_, KSPCG, &cg));
+    const bool cg_neumann = cg && wall_rows_ == WallPressure::Neumann &&
+                            (reason == KSP_DIVERGED_INDEFINITE_MAT || reason == KSP_DIVERGED_INDEFINITE_PC);
     PetscCheck(reason > 0, comm_, PETSC_ERR_NOT_CONVERGED,
                "pressure solve did not converge: %s after %d iterations (see -ppe_ksp_converged_reason, "
-               "-ppe_ksp_rtol, -ppe_ksp_max_it)",
-               KSPConvergedReasons[reason], (int)stats.iterations);
+               "-ppe_ksp_rtol, -ppe_ksp_max_it)%s",
+               KSPConvergedReasons[reason], (int)stats.iterations,
+               cg_neumann ? "; -ppe_ksp_type cg needs a symmetric matrix: the default Neumann wall rows are not "
+                            "symmetric, use -wall_pressure poisson with cg, or the default gmres"
+                          : "");
   } else {
     stats.iterations = 0;
     stats.residual = 0;

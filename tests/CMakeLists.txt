@@ -83,35 +83,43 @@ endfunction()
 mpswedge_other_pc(jacobi -ppe_pc_type jacobi)
 mpswedge_other_pc(parasails -ppe_pc_hypre_type parasails)
 
-# Bad input: the program must exit non-zero with a message naming the option and the range.
+# Bad input: the program must exit non-zero with a message naming the option and the range,
+# before it makes its output directory (each test has its own, which must not appear).
 function(mpswedge_bad_input name pattern)
+  set(dir ${CMAKE_CURRENT_BINARY_DIR}/bad_input_${name})
   add_test(NAME bad_input_${name}
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.sh "${pattern}"
-                   ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 1 $<TARGET_FILE:mpswedge> ${ARGN})
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.sh --no-output ${dir} "${pattern}"
+                   ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 1 $<TARGET_FILE:mpswedge> ${ARGN} -output_dir ${dir})
   set_tests_properties(bad_input_${name} PROPERTIES ENVIRONMENT "${MPIEXEC_ENV}")
 endfunction()
-set(OUT -output_dir ${CMAKE_CURRENT_BINARY_DIR}/bad_input_out)
-mpswedge_bad_input(unknown_case "-case nosuchcase: no such case file; allowed: .*wedge45" -case nosuchcase ${OUT})
-mpswedge_bad_input(no_case "-case is required" ${OUT})
-mpswedge_bad_input(misspelt_option "unknown option\\(s\\): -dpp " -case wedge45 -dpp 0.02 ${OUT})
+mpswedge_bad_input(unknown_case "-case nosuchcase: no such case file; allowed: .*wedge45" -case nosuchcase)
+mpswedge_bad_input(no_case "-case is required")
+mpswedge_bad_input(misspelt_option "unknown option\\(s\\): -dpp " -case wedge45 -dpp 0.02)
 # A BoomerAMG option with another preconditioner is unused: reported, not silently dropped.
-mpswedge_bad_input(boomeramg_option_other_pc "unknown option\\(s\\): -ppe_pc_hypre_boomeramg_P_max " -case wedge45 -dp 0.05 -ppe_pc_type jacobi -ppe_pc_hypre_boomeramg_P_max 2 ${OUT})
-mpswedge_bad_input(misspelt_solver_option "unknown option\\(s\\): -ppe_ksp_rtoll " -case wedge45 -dp 0.05 -ppe_ksp_rtoll 1e-6 ${OUT})
-mpswedge_bad_input(dp_zero "-dp 0\\.?: the particle spacing must be > 0" -case wedge45 -dp 0 ${OUT})
-mpswedge_bad_input(dp_negative "-dp -0\\.01: the particle spacing must be > 0" -case wedge45 -dp -0.01 ${OUT})
-mpswedge_bad_input(wedge_off_water "-wedge_x 2.9 .*must lie over the water, allowed wedge_x in" -case wedge45 -wedge_x 2.9 ${OUT})
-mpswedge_bad_input(dt_unstable "-dt 0.01: unstable; allowed 0 < dt <= " -case wedge45 -dp 0.02 -dt 0.01 ${OUT})
-mpswedge_bad_input(both_sizes "give exactly one of them" -case wedge45 -wedge_breadth 0.5 -wedge_height 0.2 ${OUT})
-mpswedge_bad_input(bad_placement "placement" -case wedge45 -placement staircase ${OUT})
-mpswedge_bad_input(shift_too_strong "-shift_coefficient 20\\.?: must be in \\[0, 10\\] with -shift_scale velocity" -case wedge45 -shift_coefficient 20 ${OUT})
-mpswedge_bad_input(shift_too_strong_fixed "-shift_coefficient 2\\.?: must be in \\[0, 1\\] with -shift_scale fixed" -case wedge45 -shift_scale fixed -shift_coefficient 2 ${OUT})
-mpswedge_bad_input(shift_cap_zero "-shift_max 0\\.?: must be in \\(0, 0\\.5\\]" -case wedge45 -shift_max 0 ${OUT})
-mpswedge_bad_input(wedge_depth_range "-wedge_depth 0.3: allowed \\[0.04, 0.16\\] m" -case immersed60 -dp 0.02 -wedge_depth 0.3 ${OUT})
-mpswedge_bad_input(wedge_depth_not_immersed "-wedge_depth 0.05: only for -scene immersed" -case wedge45 -wedge_depth 0.05 ${OUT})
-mpswedge_bad_input(pc_lag_zero "-ppe_pc_lag 0: must be >= 1" -case wedge45 -ppe_pc_lag 0 ${OUT})
-mpswedge_bad_input(gamma_dt_negative "-ppe_gamma_dt -1\\.?: must be >= 0" -case wedge45 -ppe_gamma_dt -1 ${OUT})
-mpswedge_bad_input(gamma_dt_too_small "-ppe_gamma_dt 1e-05: the density weight .* exceeds 1 at dt 0.0002 s; allowed ppe_gamma_dt >= dt sqrt\\(ppe_gamma\\) = 2e-05 s" -case wedge45 -ppe_gamma_dt 0.00001 ${OUT})
-mpswedge_bad_input(pc_lag_preonly "-ppe_pc_lag 2 with -ppe_ksp_type preonly" -case wedge45 -ppe_pc_lag 2 -ppe_ksp_type preonly ${OUT})
+mpswedge_bad_input(boomeramg_option_other_pc "unknown option\\(s\\): -ppe_pc_hypre_boomeramg_P_max " -case wedge45 -dp 0.05 -ppe_pc_type jacobi -ppe_pc_hypre_boomeramg_P_max 2)
+mpswedge_bad_input(misspelt_solver_option "unknown option\\(s\\): -ppe_ksp_rtoll " -case wedge45 -dp 0.05 -ppe_ksp_rtoll 1e-6)
+mpswedge_bad_input(dp_zero "-dp 0\\.?: the particle spacing must be > 0" -case wedge45 -dp 0)
+mpswedge_bad_input(dp_negative "-dp -0\\.01: the particle spacing must be > 0" -case wedge45 -dp -0.01)
+mpswedge_bad_input(wedge_off_water "-wedge_x 2.9 .*must lie over the water, allowed wedge_x in" -case wedge45 -wedge_x 2.9)
+mpswedge_bad_input(dt_unstable "-dt 0.01: unstable; allowed 0 < dt <= " -case wedge45 -dp 0.02 -dt 0.01)
+mpswedge_bad_input(both_sizes "give exactly one of them" -case wedge45 -wedge_breadth 0.5 -wedge_height 0.2)
+mpswedge_bad_input(bad_placement "placement" -case wedge45 -placement staircase)
+mpswedge_bad_input(shift_too_strong "-shift_coefficient 20\\.?: must be in \\[0, 10\\] with -shift_scale velocity" -case wedge45 -shift_coefficient 20)
+mpswedge_bad_input(shift_too_strong_fixed "-shift_coefficient 2\\.?: must be in \\[0, 1\\] with -shift_scale fixed" -case wedge45 -shift_scale fixed -shift_coefficient 2)
+mpswedge_bad_input(shift_cap_zero "-shift_max 0\\.?: must be in \\(0, 0\\.5\\]" -case wedge45 -shift_max 0)
+mpswedge_bad_input(wedge_depth_range "-wedge_depth 0.3: allowed \\[0.04, 0.16\\] m" -case immersed60 -dp 0.02 -wedge_depth 0.3)
+mpswedge_bad_input(wedge_depth_not_immersed "-wedge_depth 0.05: only for -scene immersed" -case wedge45 -wedge_depth 0.05)
+mpswedge_bad_input(pc_lag_zero "-ppe_pc_lag 0: must be >= 1" -case wedge45 -ppe_pc_lag 0)
+mpswedge_bad_input(gamma_dt_negative "-ppe_gamma_dt -1\\.?: must be >= 0" -case wedge45 -ppe_gamma_dt -1)
+mpswedge_bad_input(gamma_dt_too_small "-ppe_gamma_dt 1e-05: the density weight .* exceeds 1 at dt 0.0002 s; allowed ppe_gamma_dt >= dt sqrt\\(ppe_gamma\\) = 2e-05 s" -case wedge45 -ppe_gamma_dt 0.00001)
+# CG on the default (non-symmetric) Neumann wall rows breaks down at the first solve: the
+# message says why and what to use instead (the output directory exists by then).
+add_test(NAME bad_input_cg_neumann_walls
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.sh "cg needs a symmetric matrix: .*use -wall_pressure poisson"
+                 ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 1 $<TARGET_FILE:mpswedge> -case wedge45 -dp 0.05
+                 -t_end 0.004 -ppe_ksp_type cg -output_dir ${CMAKE_CURRENT_BINARY_DIR}/bad_input_cg_neumann_walls)
+set_tests_properties(bad_input_cg_neumann_walls PROPERTIES ENVIRONMENT "${MPIEXEC_ENV}")
+mpswedge_bad_input(pc_lag_preonly "-ppe_pc_lag 2 with -ppe_ksp_type preonly" -case wedge45 -ppe_pc_lag 2 -ppe_ksp_type preonly)
 
 # Snapshots, restart and the post-processor, on one 2-rank run (the fixture).
 set(SNAP_DIR ${CMAKE_CURRENT_BINARY_DIR}/snapshot_checks)
