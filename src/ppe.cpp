@@ -101,6 +101,28 @@ PetscErrorCode PressureSolver::setup(MPI_Comm comm, WallPressure wall_rows, doub
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+// PETSc's own multigrid preconditioners (gamg, mg) keep their levels' smoothers through
+// KSPReset and then refuse the next matrix, whose size differs ("Cannot change local size of
+// Amat after use"). They get a new PC each step instead, with the same type and options; the
+// KSP, and so its monitors and tolerances, stays. BoomerAMG and the others reset cleanly.
+PetscErrorCode PressureSolver::freshMultigridPC() {
+  PC pc, fresh;
+  PCType type;
+  PetscBool mg;
+  PetscFunctionBeginUser;
+  PetscCall(KSPGetPC(ksp_, &pc));
+  PetscCall(PetscObjectTypeCompareAny((PetscObject)pc, &mg, PCGAMG, PCMG, ""));
+  if (!mg) PetscFunctionReturn(PETSC_SUCCESS);
+  PetscCall(PCCreate(comm_, &fresh));
+  PetscCall(PCSetOptionsPrefix(fresh, "ppe_"));
+  PetscCall(PCGetType(pc, &type));
+  PetscCall(PCSetType(fresh, type));
+  PetscCall(PCSetFromOptions(fresh));
+  PetscCall(KSPSetPC(ksp_, fresh));  // takes a reference and drops the old PC
+  PetscCall(PCDestroy(&fresh));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 PetscErrorCode PressureSolver::setPreconditionerLag(PetscInt lag) {
   PetscFunctionBeginUser;
   lag_ = lag > 1 ? lag : 1;
@@ -191,7 +213,9 @@ void PressureSolver::buildRows(const ParticleStore &s, const NeighbourList &nb, 
   using Entry = std::pair<PetscInt, PetscInt>;
   std::vector<Entry> own, other, merged;
   std::vector<double> va, vp;
-  std::vector<char> in_p;
+  // int, not char: a store through a char may alias anything, so after each one the compiler
+  // would reload every vector's pointers in the hot loop below.
+  std::vector<int> in_p;
   // Each block's columns must increase along the row. With the cell-order numbering they
   // already do within each part of the split row (the neighbours within re_n, then the rest;
   // ghost columns of one neighbour rank likewise), so the two parts are merged in linear
@@ -222,7 +246,7 @@ void PressureSolver::buildRows(const ParticleStore &s, const NeighbourList &nb, 
   // own goes to the diagonal block, local columns, and other to the off-diagonal block.
   // `keep` null: every entry.
   auto emit = [&](Split &x, PetscInt diag_col, double diag, const std::vector<double> &v,
-                  const std::vector<char> *keep) {
+                  const std::vector<int> *keep) {
     auto own_entry = [&x, lo](PetscInt col, double value) {
       x.dj.push_back(col - lo);
       x.da.push_back(value);
@@ -282,19 +306,26 @@ void PressureSolver::buildRows(const ParticleStore &s, const NeighbourList &nb, 
       emit(m, me, diag, va, nullptr);
       if (pm) emit(*pm, me, diag, va, nullptr);  // the same row
     } else {
-      const std::size_t inner_end = nb.end(i, c.re_n);
-      for (std::size_t k = nb.begin(i); k < nb.end(i); ++k) {
+      // The hot loop of the assembly: raw pointers, which the compiler keeps in registers, and
+      // the kernel's own r < re test left out (r2 < re2 holds here); the same arithmetic.
+      const double *x = s.x.data(), *y = s.y.data(), xi = x[i], yi = y[i];
+      const int *kind = s.kind.data();
+      const PetscInt *grow = global_row.data();
+      const std::uint32_t *index = nb.index.data();
+      const double re = c.re_lap, re15 = 0.15 * re, rp15 = 0.15 * rp;
+      const std::size_t inner_end = nb.end(i, c.re_n), row_end = nb.end(i);
+      for (std::size_t k = nb.begin(i); k < row_end; ++k) {
         if (k == inner_end) markSplit();
-        const std::size_t j = nb.index[k];
-        if (!s.inPressureSystem(j)) continue;
-        const double dx = s.x[j] - s.x[i], dy = s.y[j] - s.y[i], r2 = dx * dx + dy * dy;
+        const std::size_t j = index[k];
+        if (kind[j] == static_cast<int>(Kind::Dummy)) continue;  // not in the pressure system
+        const double dx = x[j] - xi, dy = y[j] - yi, r2 = dx * dx + dy * dy;
         if (r2 >= re2) continue;
-        const double r = std::sqrt(r2), a = coef * kernel(r, c.re_lap);
-        const double ap = r2 < rp2 ? coef_p * kernel(r, rp) : 0.0;
+        const double r = std::sqrt(r2), a = coef * (re / (0.85 * r + re15) - 1.0);
+        const double ap = r2 < rp2 ? coef_p * (rp / (0.85 * r + rp15) - 1.0) : 0.0;
         diag += a;  // surface neighbours: P_j = 0 (Dirichlet)
         diag_p += ap;
-        if (global_row[j] >= 0) {
-          file(global_row[j], static_cast<PetscInt>(va.size()));
+        if (grow[j] >= 0) {
+          file(grow[j], static_cast<PetscInt>(va.size()));
           va.push_back(-a);
           vp.push_back(-ap);
           in_p.push_back(r2 < rp2);
@@ -341,6 +372,7 @@ PetscErrorCode PressureSolver::assemble(const ParticleStore &s, const NeighbourL
     // preconditioner data first (KSPReset keeps the KSP and PC types and their options), so
     // that nothing refers to the split arrays below when they are refilled.
     PetscCall(KSPReset(ksp_));
+    PetscCall(freshMultigridPC());
     PetscCall(MatDestroy(&A_));
     PetscCall(MatDestroy(&P_));
     PetscCall(VecDestroy(&b_));

@@ -82,6 +82,10 @@ function(mpswedge_other_pc name)
 endfunction()
 mpswedge_other_pc(jacobi -ppe_pc_type jacobi)
 mpswedge_other_pc(parasails -ppe_pc_hypre_type parasails)
+# PETSc's GAMG gets a new PC every step (it does not survive KSPReset with a matrix of
+# another size); ML resets cleanly.
+mpswedge_other_pc(gamg -ppe_pc_type gamg)
+mpswedge_other_pc(ml -ppe_pc_type ml)
 
 # Bad input: the program must exit non-zero with a message naming the option and the range,
 # before it makes its output directory (each test has its own, which must not appear).

@@ -82,6 +82,7 @@ class PressureSolver {
                  const std::vector<double> &source, const std::vector<PetscInt> &global_row, Split &m,
                  std::vector<PetscScalar> &rhs, Split *pm) const;
   PetscErrorCode createSplit(Split &m, Mat *mat) const;
+  PetscErrorCode freshMultigridPC();
   Split split_a_, split_p_;  // the blocks of A_ and P_, alive as long as they are
   Split spare_;              // lag_ > 1: the next operator's blocks while the KSP holds A_
   Mat A_ = nullptr, P_ = nullptr;  // P_: the preconditioner's matrix when it is not A_
