@@ -106,12 +106,32 @@ ForceFit fitForce(const std::vector<double> &t, const std::vector<double> &F, do
   fit.coefficient = a / scale;
   fit.quadratic = b / scale;
   double var = 0;
+  std::vector<double> d;  // the residuals about the fit, in time order
+  d.reserve(static_cast<std::size_t>(fit.samples));
   for (std::size_t k = 0; k < t.size(); ++k) {
     if (t[k] <= 0 || t[k] < t0 || t[k] > t1) continue;
-    const double d = F[k] / (scale * t[k]) - (a + b * t[k]) / scale;
-    var += d * d;
+    d.push_back(F[k] / (scale * t[k]) - (a + b * t[k]) / scale);
+    var += d.back() * d.back();
   }
   fit.oscillation = std::sqrt(var / fit.samples) / std::fabs(fit.coefficient);
+  // Standard error of the raw mean from the step-to-step noise, by batch means: the noise is
+  // correlated over many steps, so sigma / sqrt(samples) would understate it. The residuals
+  // about the fit are used, not F/t itself, so that the gravity part's steady growth over the
+  // window is not counted as noise.
+  const std::size_t nb = ForceFit::kBatches, len = d.size() / nb;
+  if (len >= 2) {
+    double mean = 0, m2 = 0;
+    std::vector<double> bm(nb, 0.0);
+    for (std::size_t q = 0; q < nb; ++q) {
+      for (std::size_t k = q * len; k < (q + 1) * len; ++k) bm[q] += d[k];
+      bm[q] /= static_cast<double>(len);
+      mean += bm[q] / nb;
+    }
+    for (const double m : bm) m2 += (m - mean) * (m - mean);
+    fit.raw_se = std::sqrt(m2 / (nb - 1) / nb);
+  } else {
+    fit.raw_se = std::numeric_limits<double>::quiet_NaN();
+  }
   return fit;
 }
 

@@ -12,6 +12,8 @@ the raw force coefficient and how far the force history moved from the baseline'
       --variant "-ppe_ksp_rtol 1e-8" --variant "-ppe_ksp_rtol 1e-6" --variant "-ppe_ksp_rtol 1e-4"
   /usr/bin/python3 tools/bench_choice.py --case wedge45 --dp 0.01 --steps 0 \\
       --variant "-t_end 0.16" --variant "-t_end auto"      # --steps 0: the variant sets the end
+  /usr/bin/python3 tools/bench_choice.py --variant "@/tmp/old/mpswedge" --variant ""
+      # a variant starting with @PATH runs that binary instead of --exe: two builds compared
 
 Uses only the standard library. Results: OUT/choice.md and OUT/choice.csv.
 """
@@ -29,15 +31,24 @@ from mpslog import mpirun, run_or_exit, stage_times  # noqa: E402
 STAGES = ["Halo exchange", "Neighbour search", "Operators", "PPE assembly", "PPE solve", "Output"]
 
 
+def split_exe(args, variant):
+    """(binary, options) of a variant: "@PATH opts" runs PATH, anything else --exe."""
+    words = shlex.split(variant)
+    if words and words[0].startswith("@"):
+        return words[0][1:], words[1:]
+    return args.exe, words
+
+
 def run(args, k, variant, rep):
     out = os.path.join(args.out, f"v{k}-r{rep}")
     os.makedirs(out, exist_ok=True)
     log = os.path.join(out, "log_view.txt")
-    cmd = mpirun(args.ranks) + [args.exe, "-case", args.case, "-dp", str(args.dp), "-output_dir", out,
+    exe, options = split_exe(args, variant)
+    cmd = mpirun(args.ranks) + [exe, "-case", args.case, "-dp", str(args.dp), "-output_dir", out,
                                 "-log_view", ":" + log, "-progress_interval", "100000", "-output_interval", "0"]
     if args.steps > 0:
         cmd += ["-t_end", repr(args.steps * args.dt), "-dt", repr(args.dt)]
-    cmd += shlex.split(variant)  # last wins: a variant may override the above
+    cmd += options  # last wins: a variant may override the above
     run_or_exit(cmd)
     summary = json.load(open(os.path.join(out, "summary.json")))
     with open(os.path.join(out, "force.csv")) as f:
@@ -45,7 +56,7 @@ def run(args, k, variant, rep):
     return {"variant": variant, "rep": rep, "wall": summary["wall_seconds"], "steps": summary["steps"],
             "its": summary["ppe_iterations_mean"], "raw": summary.get("force_coefficient_raw"),
             "osc": summary.get("force_oscillation"), "stages": stage_times(log), "fy": fy,
-            "cmd": " ".join(["mpirun", "-n", str(args.ranks), "mpswedge"] + cmd[cmd.index(args.exe) + 1:])}
+            "cmd": " ".join(["mpirun", "-n", str(args.ranks), exe] + cmd[cmd.index(exe) + 1:])}
 
 
 def main():

@@ -52,6 +52,10 @@ struct ForceFit {
   double coefficient = 0;  // a / (rho V^3) of the least-squares fit F = a t + b t^2
   double quadratic = 0;    // b / (rho V^3), 1/s
   double oscillation = 0;  // std of F/(rho V^3 t) about the fit, relative to coefficient
+  // Standard error of raw from the noise: the spread of the means of kBatches consecutive
+  // batches of the residuals about the fit, over sqrt(kBatches). NaN below 2 samples a batch.
+  double raw_se = 0;
+  static constexpr int kBatches = 10;
   int samples = 0;
 };
 
