@@ -27,6 +27,28 @@ from mpslog import EXACT, PAPER_MPS, mpirun, paper_dt, run_or_exit, stage_times 
 STAGES = ["Halo exchange", "Neighbour search", "Operators", "PPE assembly", "PPE solve"]
 
 
+def raw_se_from_history(path, t0, t1, batches=10):
+    """force_coefficient_raw_se as mpswedge computes it (runs from before it was in
+    summary.json): batch means of the residuals of C about the fit F = a t + b t^2."""
+    t, F, C = [], [], []
+    with open(path) as f:
+        for r in csv.DictReader(f):
+            tt = float(r["t"])
+            if tt > 0 and t0 <= tt <= t1:
+                t.append(tt), F.append(float(r["Fy"])), C.append(float(r["C"]))
+    t2, t3, t4 = (sum(x ** k for x in t) for k in (2, 3, 4))
+    ft, ft2 = sum(x * y for x, y in zip(t, F)), sum(x * x * y for x, y in zip(t, F))
+    det = t2 * t4 - t3 * t3
+    a, b = (ft * t4 - ft2 * t3) / det, (t2 * ft2 - t3 * ft) / det
+    scale = statistics.median(y / (c * x) for x, y, c in zip(t, F, C) if c != 0)  # rho V^3
+    d = [c - (a + b * x) / scale for x, c in zip(t, C)]
+    n = len(d) // batches
+    if n < 2:
+        return float("nan")
+    means = [sum(d[q * n:(q + 1) * n]) / n for q in range(batches)]
+    return statistics.stdev(means) / batches ** 0.5
+
+
 def one(args, b, dp, ranks, g, rep):
     key = f"w{b}-dp{dp:g}-n{ranks}-g{g:g}-r{rep}"
     out = os.path.join(args.out, "runs", key)
@@ -41,7 +63,11 @@ def one(args, b, dp, ranks, g, rep):
         run_or_exit(cmd, 1500)
         print(f"{key}: done", flush=True)
     s = json.load(open(summ))
-    return {"b": b, "dp": dp, "ranks": ranks, "g": g, "rep": rep, "wall": s["wall_seconds"], "raw": s["force_coefficient_raw"],
+    se = s.get("force_coefficient_raw_se")
+    if se is None:
+        t0, t1 = json.loads(s["window"]) if isinstance(s["window"], str) else s["window"]
+        se = raw_se_from_history(os.path.join(out, "force.csv"), t0, t1)
+    return {"b": b, "se": se, "dp": dp, "ranks": ranks, "g": g, "rep": rep, "wall": s["wall_seconds"], "raw": s["force_coefficient_raw"],
             "fit": s["force_coefficient"], "osc": s["force_oscillation"], "energy": s.get("energy_ratio", float("nan")),
             "particles": s["particles"], "steps": s["steps"], "stages": stage_times(log)}
 
@@ -68,8 +94,8 @@ def main():
     finest = min(args.dp)
     lines = [f"Machine: {os.cpu_count()} cores. Medians of {args.repeats} repeats. Error of the raw coefficient: "
              "against the paper's Table 1 with gravity, against this sweep's finest dp without.", "",
-             "| deadrise | gravity | dp | ranks | particles | steps | wall (s) | raw C | error | fitted C | osc. | "
-             "energy ratio | " + " | ".join(STAGES) + " |", "|---" * (12 + len(STAGES)) + "|"]
+             "| deadrise | gravity | dp | ranks | particles | steps | wall (s) | raw C | noise s.e. | error | fitted C | "
+             "osc. | energy ratio | " + " | ".join(STAGES) + " |", "|---" * (13 + len(STAGES)) + "|"]
     rows = []
     for g in args.gravity:
         for b in args.deadrise:
@@ -79,6 +105,7 @@ def main():
                     rr = [r for r in res if (r["b"], r["g"], r["dp"], r["ranks"]) == (b, g, dp, n)]
                     wall = statistics.median(r["wall"] for r in rr)
                     raw = statistics.median(r["raw"] for r in rr)
+                    se = statistics.median(r["se"] for r in rr)
                     fit = statistics.median(r["fit"] for r in rr)
                     osc = statistics.median(r["osc"] for r in rr)
                     energy = statistics.median(r["energy"] for r in rr)
@@ -86,9 +113,9 @@ def main():
                     err = raw / ref - 1
                     st = [statistics.median(r["stages"].get(s, 0.0) for r in rr) for s in STAGES]
                     lines.append(f"| {b} | {g:g} | {dp:g} | {n} | {rr[0]['particles']} | {rr[0]['steps']} | {wall:.1f} | "
-                                 f"{raw:.4f} | {100 * err:+.1f}% | {fit:.4f} | {osc:.3f} | {energy:.3f} | "
+                                 f"{raw:.4f} | {100 * se / raw:.1f}% | {100 * err:+.1f}% | {fit:.4f} | {osc:.3f} | {energy:.3f} | "
                                  + " | ".join(f"{t:.1f}" for t in st) + " |")
-                    rows.append([b, g, dp, n, rr[0]["particles"], wall, raw, err, fit, osc, energy] + st)
+                    rows.append([b, g, dp, n, rr[0]["particles"], wall, raw, err, fit, osc, energy] + st + [se])
     lines += ["", "Gravity off, exact similarity values for comparison: " +
               ", ".join(f"{b} deg {EXACT[b]}" for b in args.deadrise if b in EXACT)]
     os.makedirs(args.out, exist_ok=True)
@@ -96,7 +123,7 @@ def main():
     with open(os.path.join(args.out, "accuracy.csv"), "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(["deadrise", "gravity", "dp", "ranks", "particles", "wall_s", "raw", "error", "fitted", "oscillation",
-                    "energy_ratio"] + STAGES)
+                    "energy_ratio"] + STAGES + ["raw_se"])
         w.writerows(rows)
     try:
         import matplotlib
