@@ -587,14 +587,17 @@ PetscErrorCode Simulation::writeSummary() {
     PetscCall(PetscPrintf(comm_,
                           "force coefficient C = F/(rho V^3 t) over [%.3f, %.3f] s (%d samples):\n"
                           "  fitted (slamming part) %.4f   raw mean %.4f +- %.4f (noise, batch means)   oscillation %.3f\n"
-                          "  momentum exchange: fitted %.4f, raw %.4f\n"
                           "  collisions with the wedge add %.4f (raw); energy the fluid gained over the window / work of the wall pressures %.3f\n"
                           "  MLM %.4f (error %+.1f%%)   exact similarity %.4f   paper MPS %.2f   Wagner %.3f   von Karman %.3f\n",
                           p_.window_start * p_.tSeparation(), p_.window_end * p_.tSeparation(), f.samples,
-                          f.coefficient, f.raw, f.raw_se, f.oscillation, summary_.fit_exchange.coefficient,
-                          summary_.fit_exchange.raw, summary_.fit_contact.raw, summary_.energy.ratio(), reference::mlm(b),
-                          100 * (f.coefficient / reference::mlm(b) - 1), reference::exactSimilarity(b),
-                          reference::paperMps(b), reference::wagner(b), reference::vonKarman(b)));
+                          f.coefficient, f.raw, f.raw_se, f.oscillation, summary_.fit_contact.raw,
+                          summary_.energy.ratio(), reference::mlm(b), 100 * (f.coefficient / reference::mlm(b) - 1),
+                          reference::exactSimilarity(b), reference::paperMps(b), reference::wagner(b),
+                          reference::vonKarman(b)));
+    // Only the pairwise (P_j + P_i) gradient defines the momentum-exchange force.
+    if (std::isfinite(summary_.fit_exchange.raw))
+      PetscCall(PetscPrintf(comm_, "  momentum exchange: fitted %.4f, raw %.4f\n", summary_.fit_exchange.coefficient,
+                            summary_.fit_exchange.raw));
   }
   if (p_.scene == SceneType::Immersed)
     PetscCall(PetscPrintf(comm_,

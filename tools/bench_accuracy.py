@@ -23,30 +23,9 @@ import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "tools"))
+import force_fit  # noqa: E402
 from mpslog import EXACT, PAPER_MPS, mpirun, paper_dt, run_or_exit, stage_times  # noqa: E402
 STAGES = ["Halo exchange", "Neighbour search", "Operators", "PPE assembly", "PPE solve"]
-
-
-def raw_se_from_history(path, t0, t1, batches=10):
-    """force_coefficient_raw_se as mpswedge computes it (runs from before it was in
-    summary.json): batch means of the residuals of C about the fit F = a t + b t^2."""
-    t, F, C = [], [], []
-    with open(path) as f:
-        for r in csv.DictReader(f):
-            tt = float(r["t"])
-            if tt > 0 and t0 <= tt <= t1:
-                t.append(tt), F.append(float(r["Fy"])), C.append(float(r["C"]))
-    t2, t3, t4 = (sum(x ** k for x in t) for k in (2, 3, 4))
-    ft, ft2 = sum(x * y for x, y in zip(t, F)), sum(x * x * y for x, y in zip(t, F))
-    det = t2 * t4 - t3 * t3
-    a, b = (ft * t4 - ft2 * t3) / det, (t2 * ft2 - t3 * ft) / det
-    scale = statistics.median(y / (c * x) for x, y, c in zip(t, F, C) if c != 0)  # rho V^3
-    d = [c - (a + b * x) / scale for x, c in zip(t, C)]
-    n = len(d) // batches
-    if n < 2:
-        return float("nan")
-    means = [sum(d[q * n:(q + 1) * n]) / n for q in range(batches)]
-    return statistics.stdev(means) / batches ** 0.5
 
 
 def one(args, b, dp, ranks, g, rep):
@@ -65,8 +44,11 @@ def one(args, b, dp, ranks, g, rep):
     s = json.load(open(summ))
     se = s.get("force_coefficient_raw_se")
     if se is None:
-        t0, t1 = json.loads(s["window"]) if isinstance(s["window"], str) else s["window"]
-        se = raw_se_from_history(os.path.join(out, "force.csv"), t0, t1)
+        # Runs from before summary.json had it: the same batch means, from force.csv.
+        t0, t1 = s["window"]
+        with open(os.path.join(out, "force.csv")) as f:
+            hist = [(float(r["t"]), float(r["Fy"])) for r in csv.DictReader(f)]
+        se = force_fit.fit(hist, t0, t1, s.get("rho", 1000.0), s["velocity"])["se"]
     return {"b": b, "se": se, "dp": dp, "ranks": ranks, "g": g, "rep": rep, "wall": s["wall_seconds"], "raw": s["force_coefficient_raw"],
             "fit": s["force_coefficient"], "osc": s["force_oscillation"], "energy": s.get("energy_ratio", float("nan")),
             "particles": s["particles"], "steps": s["steps"], "stages": stage_times(log)}

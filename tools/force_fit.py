@@ -6,7 +6,9 @@ force.csv but no summary.json. This computes what src/force.cpp would have writt
 the rows with t0 <= t <= t1 (default [0.2, 0.9] t_sep):
   raw   mean of F / (rho V^3 t)
   fit   a / (rho V^3) of the least-squares F = a t + b t^2
-  osc   the standard deviation of F / (rho V^3 t) about the fit, relative to fit.
+  osc   the standard deviation of F / (rho V^3 t) about the fit, relative to fit
+  se    the noise's standard error of raw: the spread of the means of 10 consecutive
+        batches of the residuals about the fit, over sqrt(10) (force_coefficient_raw_se).
 Standard library only:
 
   /usr/bin/python3 tools/force_fit.py out/s11/wedge60-dp0.0025-g/force.csv --t-sep 0.1273
@@ -14,6 +16,9 @@ Standard library only:
 import argparse
 import csv
 import math
+import statistics
+
+BATCHES = 10  # ForceFit::kBatches
 
 
 def fit(rows, t0, t1, rho, V):
@@ -30,8 +35,13 @@ def fit(rows, t0, t1, rho, V):
     ft2 = sum(f * t * t for t, f in sel)
     det = t2 * t4 - t3 * t3
     a, b = (ft * t4 - ft2 * t3) / det, (t2 * ft2 - t3 * ft) / det
-    var = sum((f / (scale * t) - (a + b * t) / scale) ** 2 for t, f in sel) / n
-    return {"samples": n, "raw": raw, "fit": a / scale, "quadratic": b / scale, "osc": math.sqrt(var) / abs(a / scale)}
+    d = [f / (scale * t) - (a + b * t) / scale for t, f in sel]  # residuals, in time order
+    var = sum(x * x for x in d) / n
+    m = n // BATCHES
+    se = (statistics.stdev([sum(d[q * m:(q + 1) * m]) / m for q in range(BATCHES)]) / math.sqrt(BATCHES)
+          if m >= 2 else float("nan"))
+    return {"samples": n, "raw": raw, "fit": a / scale, "quadratic": b / scale, "osc": math.sqrt(var) / abs(a / scale),
+            "se": se}
 
 
 def main():
@@ -47,8 +57,8 @@ def main():
     if rows[-1][0] < t1:
         raise SystemExit(f"force.csv ends at t = {rows[-1][0]} s, before the window's end {t1} s")
     r = fit(rows, t0, t1, args.rho, args.velocity)
-    print(f"window [{t0:.4f}, {t1:.4f}] s, {r['samples']} rows: raw {r['raw']:.4f}  fit {r['fit']:.4f}  "
-          f"oscillation {r['osc']:.3f}")
+    print(f"window [{t0:.4f}, {t1:.4f}] s, {r['samples']} rows: raw {r['raw']:.4f} +- {r['se']:.4f} "
+          f"({100 * r['se'] / r['raw']:.1f}%)  fit {r['fit']:.4f}  oscillation {r['osc']:.3f}")
 
 
 if __name__ == "__main__":
