@@ -96,7 +96,7 @@ ForceFit fitForce(const std::vector<double> &t, const std::vector<double> &F, do
     ++fit.samples;
   }
   if (fit.samples < 3) {
-    fit.raw = fit.coefficient = fit.oscillation = std::numeric_limits<double>::quiet_NaN();
+    fit.raw = fit.coefficient = fit.oscillation = fit.raw_se = std::numeric_limits<double>::quiet_NaN();
     return fit;
   }
   fit.raw = s_raw / fit.samples;

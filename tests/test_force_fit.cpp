@@ -105,4 +105,9 @@ TEST_CASE("white noise gives a standard error near sigma / sqrt(samples)", "[fit
   // Too few samples for batches of two: not a number, never a made-up zero.
   const History few = history(15, 1e-3, {});
   CHECK(std::isnan(fitForce(few.t, few.F, kRho, kV, 0.0, 1.0).raw_se));
+  // No sample in the window at all (a run that stopped before it): every number NaN.
+  const ForceFit none = fitForce(few.t, few.F, kRho, kV, 2.0, 3.0);
+  CHECK(none.samples == 0);
+  CHECK(std::isnan(none.raw));
+  CHECK(std::isnan(none.raw_se));
 }
