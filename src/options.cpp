@@ -400,9 +400,17 @@ PetscErrorCode processOptions(MPI_Comm comm, Params &p) {
 }
 
 namespace {
-// The options of the ppe_ solver that PETSc 3.18 reads in KSPSolve, not in KSPSetFromOptions
-// (KSPSolve's manual page): -ppe_ksp_view_pre, -ppe_ksp_view_mat, ..., -ppe_ksp_converged_reason.
+// The options of the ppe_ solver that PETSc 3.18 reads in KSPSolve, not in KSPSetFromOptions:
+// the sub-solvers' options, and KSPSolve's own (its manual page): -ppe_ksp_view_pre,
+// -ppe_ksp_view_mat, ..., -ppe_ksp_converged_reason.
 bool isSolveTimeOption(const std::string &key) {
+  // The sub-solvers a preconditioner makes in its PCSetUp (multigrid levels and coarse
+  // solver, block Jacobi and ASM blocks, field splits, redundant and telescope solvers) read
+  // their options then, inside the first KSPSolve.
+  static const char *const sub_prefixes[] = {"ppe_mg_",       "ppe_sub_",       "ppe_fieldsplit_",
+                                             "ppe_redundant_", "ppe_telescope_", "ppe_pc_gamg_coarse_"};
+  for (const char *sp : sub_prefixes)
+    if (key.rfind(sp, 0) == 0) return true;
   static const char *const solve_time[] = {"view_pre",
                                            "view_mat",
                                            "view_pmat",

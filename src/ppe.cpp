@@ -94,6 +94,20 @@ PetscErrorCode PressureSolver::setup(MPI_Comm comm, WallPressure wall_rows, doub
     }
   }
   PetscCall(KSPSetFromOptions(ksp_));
+  // CG and its relatives need a symmetric matrix; the Neumann wall rows (the default) make it
+  // non-symmetric, and CG then breaks down at the first solve. Stop here, before any output.
+  {
+    PetscBool symmetric_only;
+    KSPType ksp_type;
+    PetscCall(KSPGetType(ksp_, &ksp_type));
+    PetscCall(PetscObjectTypeCompareAny((PetscObject)ksp_, &symmetric_only, KSPCG, KSPPIPECG, KSPCR, KSPPIPECR,
+                                        KSPMINRES, KSPSYMMLQ, KSPGROPPCG, ""));
+    PetscCheck(!symmetric_only || wall_rows != WallPressure::Neumann, comm, PETSC_ERR_USER_INPUT,
+               "-ppe_ksp_type %s needs a symmetric matrix, and the default wall rows (-wall_pressure neumann) are "
+               "not symmetric; allowed: -wall_pressure poisson with %s, or a non-symmetric method (gmres, the "
+               "default; fgmres, bcgs)",
+               ksp_type, ksp_type);
+  }
   // -ppe_ksp_view: KSPSolve would view the solver through the viewer KSPSetFromOptions made,
   // but the KSPReset of every step (the unknowns change) destroys it. One viewer, made here
   // and kept, views after every solve instead (solve()).
@@ -307,7 +321,8 @@ void PressureSolver::buildRows(const ParticleStore &s, const NeighbourList &nb, 
       if (pm) emit(*pm, me, diag, va, nullptr);  // the same row
     } else {
       // The hot loop of the assembly: raw pointers, which the compiler keeps in registers, and
-      // the kernel's own r < re test left out (r2 < re2 holds here); the same arithmetic.
+      // the kernel's own r < re test left out (r2 < re2 holds here): the same arithmetic for
+      // r < re (only an r2 just below re^2 whose root rounds to re would now give ~1e-16, not 0).
       const double *x = s.x.data(), *y = s.y.data(), xi = x[i], yi = y[i];
       const int *kind = s.kind.data();
       const PetscInt *grow = global_row.data();
@@ -436,19 +451,10 @@ PetscErrorCode PressureSolver::solve(ParticleStore &s, PressureSolveStats &stats
     PetscCall(KSPGetConvergedReason(ksp_, &reason));
     PetscCall(KSPGetIterationNumber(ksp_, &stats.iterations));
     PetscCall(KSPGetResidualNorm(ksp_, &stats.residual));
-    // CG on the non-symmetric matrix of Neumann wall rows (the default walls) breaks down
-    // as indefinite: say so, rather than leave the user to suspect the time step.
-    PetscBool cg;
-    PetscCall(PetscObjectTypeCompare((PetscObject)ksp_, KSPCG, &cg));
-    const bool cg_neumann = cg && wall_rows_ == WallPressure::Neumann &&
-                            (reason == KSP_DIVERGED_INDEFINITE_MAT || reason == KSP_DIVERGED_INDEFINITE_PC);
     PetscCheck(reason > 0, comm_, PETSC_ERR_NOT_CONVERGED,
                "pressure solve did not converge: %s after %d iterations (see -ppe_ksp_converged_reason, "
-               "-ppe_ksp_rtol, -ppe_ksp_max_it)%s",
-               KSPConvergedReasons[reason], (int)stats.iterations,
-               cg_neumann ? "; -ppe_ksp_type cg needs a symmetric matrix: the default Neumann wall rows are not "
-                            "symmetric, use -wall_pressure poisson with cg, or the default gmres"
-                          : "");
+               "-ppe_ksp_rtol, -ppe_ksp_max_it)",
+               KSPConvergedReasons[reason], (int)stats.iterations);
   } else {
     stats.iterations = 0;
     stats.residual = 0;

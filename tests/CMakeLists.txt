@@ -86,6 +86,9 @@ mpswedge_other_pc(parasails -ppe_pc_hypre_type parasails)
 # PETSc's GAMG gets a new PC every step (it does not survive KSPReset with a matrix of
 # another size); ML resets cleanly.
 mpswedge_other_pc(gamg -ppe_pc_type gamg)
+# Options of the sub-solvers a PC makes in its set-up are read in the first solve: accepted.
+mpswedge_other_pc(gamg_levels -ppe_pc_type gamg -ppe_mg_levels_ksp_max_it 3 -ppe_mg_coarse_pc_type lu)
+mpswedge_other_pc(bjacobi_sub -ppe_pc_type bjacobi -ppe_sub_pc_type ilu)
 mpswedge_other_pc(ml -ppe_pc_type ml)
 
 # Bad input: the program must exit non-zero with a message naming the option and the range,
@@ -117,13 +120,17 @@ mpswedge_bad_input(wedge_depth_not_immersed "-wedge_depth 0.05: only for -scene 
 mpswedge_bad_input(pc_lag_zero "-ppe_pc_lag 0: must be >= 1" -case wedge45 -ppe_pc_lag 0)
 mpswedge_bad_input(gamma_dt_negative "-ppe_gamma_dt -1\\.?: must be >= 0" -case wedge45 -ppe_gamma_dt -1)
 mpswedge_bad_input(gamma_dt_too_small "-ppe_gamma_dt 1e-05: the density weight .* exceeds 1 at dt 0.0002 s; allowed ppe_gamma_dt >= dt sqrt\\(ppe_gamma\\) = 2e-05 s" -case wedge45 -ppe_gamma_dt 0.00001)
-# CG on the default (non-symmetric) Neumann wall rows breaks down at the first solve: the
-# message says why and what to use instead (the output directory exists by then).
-add_test(NAME bad_input_cg_neumann_walls
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.sh "cg needs a symmetric matrix: .*use -wall_pressure poisson"
+# CG on the default (non-symmetric) Neumann wall rows would break down at the first solve:
+# refused at set-up, with what to use instead.
+mpswedge_bad_input(cg_neumann_walls "-ppe_ksp_type cg needs a symmetric matrix.*allowed: -wall_pressure poisson" -case wedge45 -dp 0.05 -ppe_ksp_type cg)
+# A misspelt option of a sub-solver is caught after the first solve, the only time PETSc
+# reads those (the output directory exists by then).
+add_test(NAME bad_input_misspelt_level_option
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.sh "unknown option\\(s\\): -ppe_mg_levels_ksp_max_itt "
                  ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 1 $<TARGET_FILE:mpswedge> -case wedge45 -dp 0.05
-                 -t_end 0.004 -ppe_ksp_type cg -output_dir ${CMAKE_CURRENT_BINARY_DIR}/bad_input_cg_neumann_walls)
-set_tests_properties(bad_input_cg_neumann_walls PROPERTIES ENVIRONMENT "${MPIEXEC_ENV}")
+                 -t_end 0.004 -ppe_pc_type gamg -ppe_mg_levels_ksp_max_itt 3
+                 -output_dir ${CMAKE_CURRENT_BINARY_DIR}/bad_input_misspelt_level_option)
+set_tests_properties(bad_input_misspelt_level_option PROPERTIES ENVIRONMENT "${MPIEXEC_ENV}")
 mpswedge_bad_input(pc_lag_preonly "-ppe_pc_lag 2 with -ppe_ksp_type preonly" -case wedge45 -ppe_pc_lag 2 -ppe_ksp_type preonly)
 
 # Snapshots, restart and the post-processor, on one 2-rank run (the fixture).

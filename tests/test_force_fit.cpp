@@ -98,7 +98,9 @@ TEST_CASE("white noise gives a standard error near sigma / sqrt(samples)", "[fit
   for (double &x : noise) x = normal(gen);
   const History h = history(n, 2.5e-5, noise);
   const ForceFit f = fitForce(h.t, h.F, kRho, kV, 0.0, 1.0);
-  // 10 batch means estimate it with about 24% spread (chi with 9 degrees of freedom).
+  // 10 batch means estimate it with about 24% spread (chi with 9 degrees of freedom). The
+  // seed is fixed, so with libstdc++ (Debian's) the draw, and so the test, is deterministic;
+  // std::normal_distribution's sequence is implementation-defined elsewhere.
   const double expected = sigma / std::sqrt(static_cast<double>(n));
   CHECK(f.raw_se > 0.5 * expected);
   CHECK(f.raw_se < 1.6 * expected);
