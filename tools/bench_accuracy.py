@@ -115,12 +115,16 @@ def main():
         for ax, g in zip(axes[0], args.gravity):
             for b, mk in zip(args.deadrise, "os^v"):
                 for n, ls in zip(args.ranks, ["-", "--", ":"]):
-                    pts = [(r[5], abs(r[7])) for r in rows if r[0] == b and r[1] == g and r[3] == n and
+                    pts = [(r[5], 100 * r[7], 100 * r[-1] / r[6]) for r in rows if r[0] == b and r[1] == g and r[3] == n and
                            (g > 0 or r[2] != finest)]
                     if pts:
-                        ax.loglog(*zip(*pts), marker=mk, ls=ls, label=f"{b} deg, {n} rank(s)")
+                        # Error bars: the noise standard error of the raw coefficient (relative).
+                        x, y, e = zip(*pts)
+                        ax.errorbar(x, y, yerr=e, marker=mk, ls=ls, capsize=3, label=f"{b} deg, {n} rank(s)")
+                        ax.set_xscale("log")
             ax.set_xlabel("wall time (s)")
-            ax.set_ylabel("|relative error| of raw C")
+            ax.axhline(0, color="grey", lw=0.8)
+            ax.set_ylabel("relative error of raw C (%; bars: noise standard error)")
             ax.set_title("gravity on: against the paper" if g > 0 else "gravity off: against the finest dp")
             ax.legend(fontsize=7)
         fig.tight_layout()
