@@ -407,8 +407,8 @@ bool isSolveTimeOption(const std::string &key) {
   // The sub-solvers a preconditioner makes in its PCSetUp (multigrid levels and coarse
   // solver, block Jacobi and ASM blocks, field splits, redundant and telescope solvers) read
   // their options then, inside the first KSPSolve.
-  static const char *const sub_prefixes[] = {"ppe_mg_",       "ppe_sub_",       "ppe_fieldsplit_",
-                                             "ppe_redundant_", "ppe_telescope_", "ppe_pc_gamg_coarse_"};
+  static const char *const sub_prefixes[] = {"ppe_mg_", "ppe_sub_", "ppe_fieldsplit_", "ppe_redundant_",
+                                             "ppe_telescope_"};
   for (const char *sp : sub_prefixes)
     if (key.rfind(sp, 0) == 0) return true;
   static const char *const solve_time[] = {"view_pre",
@@ -441,10 +441,9 @@ PetscErrorCode checkUnusedOptions(MPI_Comm comm, PetscBool after_first_solve) {
   std::string bad;
   for (PetscInt i = 0; i < n; ++i) {
     const std::string key = names[i];
-    // KSP reads a few of its options only inside KSPSolve (the -ksp_view_* viewers,
-    // -ksp_converged_reason): those alone wait for the first solve. Every other solver option
-    // (KSP, PC, BoomerAMG) was read by KSPSetFromOptions in the set-up, so a misspelt one stops
-    // the run here, before the output directory is made.
+    // The solver options PETSc reads only inside KSPSolve (isSolveTimeOption) wait for the
+    // first solve. Every other solver option (KSP, PC, BoomerAMG) was read by KSPSetFromOptions
+    // in the set-up, so a misspelt one stops the run here, before the output directory is made.
     if (!after_first_solve && isSolveTimeOption(key)) continue;
     auto it = g_case_keys.find(key);
     bad += "-" + key + (it != g_case_keys.end() ? " (in case file " + it->second + ")" : "") + " ";

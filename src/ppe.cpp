@@ -321,13 +321,12 @@ void PressureSolver::buildRows(const ParticleStore &s, const NeighbourList &nb, 
       if (pm) emit(*pm, me, diag, va, nullptr);  // the same row
     } else {
       // The hot loop of the assembly: raw pointers, which the compiler keeps in registers, and
-      // the kernel's own r < re test left out (r2 < re2 holds here): the same arithmetic for
+      // the kernel without its own r < re test (r2 < re2 holds here): the same arithmetic for
       // r < re (only an r2 just below re^2 whose root rounds to re would now give ~1e-16, not 0).
       const double *x = s.x.data(), *y = s.y.data(), xi = x[i], yi = y[i];
       const int *kind = s.kind.data();
       const PetscInt *grow = global_row.data();
       const std::uint32_t *index = nb.index.data();
-      const double re = c.re_lap, re15 = 0.15 * re, rp15 = 0.15 * rp;
       const std::size_t inner_end = nb.end(i, c.re_n), row_end = nb.end(i);
       for (std::size_t k = nb.begin(i); k < row_end; ++k) {
         if (k == inner_end) markSplit();
@@ -335,8 +334,8 @@ void PressureSolver::buildRows(const ParticleStore &s, const NeighbourList &nb, 
         if (kind[j] == static_cast<int>(Kind::Dummy)) continue;  // not in the pressure system
         const double dx = x[j] - xi, dy = y[j] - yi, r2 = dx * dx + dy * dy;
         if (r2 >= re2) continue;
-        const double r = std::sqrt(r2), a = coef * (re / (0.85 * r + re15) - 1.0);
-        const double ap = r2 < rp2 ? coef_p * (rp / (0.85 * r + rp15) - 1.0) : 0.0;
+        const double r = std::sqrt(r2), a = coef * kernelInside(r, c.re_lap);
+        const double ap = r2 < rp2 ? coef_p * kernelInside(r, rp) : 0.0;
         diag += a;  // surface neighbours: P_j = 0 (Dirichlet)
         diag_p += ap;
         if (grow[j] >= 0) {

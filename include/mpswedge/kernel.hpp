@@ -5,10 +5,11 @@
 
 namespace mpswedge {
 
+// W(r) for 0 <= r < re, where the caller has already tested that (the PPE row loop).
+inline double kernelInside(double r, double re) { return re / (0.85 * r + 0.15 * re) - 1.0; }
+
 // W(r) = re / (0.85 r + 0.15 re) - 1 for 0 <= r < re, 0 otherwise. Finite at r = 0.
-inline double kernel(double r, double re) {
-  return r < re ? re / (0.85 * r + 0.15 * re) - 1.0 : 0.0;
-}
+inline double kernel(double r, double re) { return r < re ? kernelInside(r, re) : 0.0; }
 
 // -dW/dr, the slope of the kernel (>= 0): the number density changes at the rate
 // Dn_i/Dt = -sum_j slope(r_ij) (u_j - u_i).(r_j - r_i) / r_ij.
