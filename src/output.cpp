@@ -45,7 +45,7 @@ PetscErrorCode ForceLog::open(MPI_Comm comm, const std::string &path, const std:
   if (rank == 0) {
     f_ = std::fopen(path.c_str(), "w");
     ok = f_ != nullptr;
-    if (ok) std::fprintf(f_, "%s\n", header.c_str());
+    if (ok) std::fprintf(f_, "%s\n", header.c_str()), std::fflush(f_);
   }
   PetscCallMPI(MPI_Bcast(&ok, 1, MPI_INT, 0, comm));
   PetscCheck(ok, comm, PETSC_ERR_FILE_OPEN, "cannot write %s", path.c_str());
@@ -65,9 +65,11 @@ PetscErrorCode ForceLog::row(const std::vector<double> &values, int integer_colu
     line += buf;
   }
   line += "\n";
-  // One write per row: a killed run leaves whole rows behind, flushed every few rows.
+  // One write per row, flushed at once: a run that stops on an error (which does not pass
+  // through the destructor) or is killed leaves the header and every finished step behind.
+  // One small write a step, against steps of 0.01-1 s.
   std::fputs(line.c_str(), f_);
-  if (++rows_ % 20 == 0) std::fflush(f_);
+  std::fflush(f_);
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 

@@ -27,7 +27,6 @@ class ForceLog {
 
  private:
   FILE *f_ = nullptr;
-  int rows_ = 0;
 };
 
 // A flat JSON object built in order; numbers that are not finite become null.
