@@ -53,6 +53,11 @@ bool buildNeighbourList(const ParticleStore &s, double radius, NeighbourList &li
   list.cell_order.reserve(owned);
   for (const std::uint32_t j : sorted)
     if (j < owned) list.cell_order.push_back(j);
+  // Positions in visiting order: the candidates of a row of cells are then one contiguous
+  // stretch of memory (cells are numbered row by row), read as a stream rather than
+  // gathered particle by particle from the store.
+  std::vector<double> xs(n), ys(n);
+  for (std::size_t k = 0; k < n; ++k) xs[k] = s.x[sorted[k]], ys[k] = s.y[sorted[k]];
   const double r2 = radius * radius, ri2 = list.inner_radius * list.inner_radius;
   const bool split = list.inner_radius > 0;
   list.index.reserve(owned * 56);
@@ -60,21 +65,22 @@ bool buildNeighbourList(const ParticleStore &s, double radius, NeighbourList &li
   for (std::size_t i = 0; i < owned; ++i) {
     outer.clear();
     const long ix = cx[i] - cxmin, iy = cy[i] - cymin;
+    const long jx0 = std::max(0L, ix - 1), jx1 = std::min(ncx - 1, ix + 1);
     const double xi = s.x[i], yi = s.y[i];
     for (long jy = std::max(0L, iy - 1); jy <= std::min(ncy - 1, iy + 1); ++jy) {
-      for (long jx = std::max(0L, ix - 1); jx <= std::min(ncx - 1, ix + 1); ++jx) {
-        const std::size_t c = static_cast<std::size_t>(jy * ncx + jx);
-        for (std::uint32_t k = start[c]; k < start[c + 1]; ++k) {
-          const std::uint32_t j = sorted[k];
-          if (j == i) continue;
-          const double dx = s.x[j] - xi, dy = s.y[j] - yi;
-          const double d2 = dx * dx + dy * dy;
-          if (d2 >= r2) continue;
-          if (split && d2 >= ri2)
-            outer.push_back(j);
-          else
-            list.index.push_back(j);
-        }
+      // Cells jx0..jx1 of this row, in order: one range of the visiting order.
+      const std::uint32_t k0 = start[static_cast<std::size_t>(jy * ncx + jx0)];
+      const std::uint32_t k1 = start[static_cast<std::size_t>(jy * ncx + jx1 + 1)];
+      for (std::uint32_t k = k0; k < k1; ++k) {
+        const double dx = xs[k] - xi, dy = ys[k] - yi;
+        const double d2 = dx * dx + dy * dy;
+        if (d2 >= r2) continue;
+        const std::uint32_t j = sorted[k];
+        if (j == i) continue;
+        if (split && d2 >= ri2)
+          outer.push_back(j);
+        else
+          list.index.push_back(j);
       }
     }
     list.inner[i] = list.index.size();
