@@ -411,6 +411,10 @@ bool isSolveTimeOption(const std::string &key) {
                                              "ppe_telescope_"};
   for (const char *sp : sub_prefixes)
     if (key.rfind(sp, 0) == 0) return true;
+  // The PPE matrices are made in each step's assembly (MatCreateMPIAIJWithSplitArrays, which
+  // takes no prefix), and read PETSc's matrix options then: -mat_view at their assembly,
+  // -mat_no_inode when their blocks are created.
+  if (key.rfind("mat_", 0) == 0) return true;
   static const char *const solve_time[] = {"view_pre",
                                            "view_mat",
                                            "view_pmat",

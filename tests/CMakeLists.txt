@@ -90,6 +90,21 @@ mpswedge_other_pc(gamg -ppe_pc_type gamg)
 mpswedge_other_pc(gamg_levels -ppe_pc_type gamg -ppe_mg_levels_ksp_max_it 3 -ppe_mg_coarse_pc_type lu)
 mpswedge_other_pc(bjacobi_sub -ppe_pc_type bjacobi -ppe_sub_pc_type ilu)
 mpswedge_other_pc(ml -ppe_pc_type ml)
+# PETSc's matrix options are read when the PPE matrices are made, in the first step: accepted
+# and obeyed (the matrix's view is printed), and a misspelt one is still caught then.
+add_test(NAME solver_mat_view
+         COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 $<TARGET_FILE:mpswedge> -case wedge45 -dp 0.05
+                 -t_end 0.004 -output_interval 0 -mat_view ::ascii_info -mat_no_inode
+                 -output_dir ${CMAKE_CURRENT_BINARY_DIR}/solver_mat_view)
+set_tests_properties(solver_mat_view PROPERTIES ENVIRONMENT "${MPIEXEC_ENV}" PROCESSORS 2
+                     PASS_REGULAR_EXPRESSION "Mat Object: 2 MPI processes.*type: mpiaij.*rows=[0-9]+.*mpswedge: [0-9]+ steps in"
+                     FAIL_REGULAR_EXPRESSION "PETSC ERROR")
+add_test(NAME bad_input_misspelt_mat_option
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.sh "unknown option\\(s\\): -mat_no_inodes "
+                 ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 1 $<TARGET_FILE:mpswedge> -case wedge45 -dp 0.05
+                 -t_end 0.004 -mat_no_inodes
+                 -output_dir ${CMAKE_CURRENT_BINARY_DIR}/bad_input_misspelt_mat_option)
+set_tests_properties(bad_input_misspelt_mat_option PROPERTIES ENVIRONMENT "${MPIEXEC_ENV}")
 
 # Bad input: the program must exit non-zero with a message naming the option and the range,
 # before it makes its output directory (each test has its own, which must not appear).
