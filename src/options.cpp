@@ -400,9 +400,9 @@ PetscErrorCode processOptions(MPI_Comm comm, Params &p) {
 }
 
 namespace {
-// The options of the ppe_ solver that PETSc 3.18 reads in KSPSolve, not in KSPSetFromOptions:
-// the sub-solvers' options, and KSPSolve's own (its manual page): -ppe_ksp_view_pre,
-// -ppe_ksp_view_mat, ..., -ppe_ksp_converged_reason.
+// The options PETSc 3.18 reads only in the first step, not in KSPSetFromOptions at set-up:
+// the sub-solvers', KSPSolve's own (its manual page: -ppe_ksp_view_pre, -ppe_ksp_view_mat,
+// ..., -ppe_ksp_converged_reason), and the PPE matrices' (made in the assembly).
 bool isSolveTimeOption(const std::string &key) {
   // The sub-solvers a preconditioner makes in its PCSetUp (multigrid levels and coarse
   // solver, block Jacobi and ASM blocks, field splits, redundant and telescope solvers) read
@@ -445,8 +445,8 @@ PetscErrorCode checkUnusedOptions(MPI_Comm comm, PetscBool after_first_solve) {
   std::string bad;
   for (PetscInt i = 0; i < n; ++i) {
     const std::string key = names[i];
-    // The solver options PETSc reads only inside KSPSolve (isSolveTimeOption) wait for the
-    // first solve. Every other solver option (KSP, PC, BoomerAMG) was read by KSPSetFromOptions
+    // The options PETSc reads only in the first step (isSolveTimeOption) wait for the first
+    // solve. Every other solver option (KSP, PC, BoomerAMG) was read by KSPSetFromOptions
     // in the set-up, so a misspelt one stops the run here, before the output directory is made.
     if (!after_first_solve && isSolveTimeOption(key)) continue;
     auto it = g_case_keys.find(key);

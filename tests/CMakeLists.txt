@@ -91,7 +91,8 @@ mpswedge_other_pc(gamg_levels -ppe_pc_type gamg -ppe_mg_levels_ksp_max_it 3 -ppe
 mpswedge_other_pc(bjacobi_sub -ppe_pc_type bjacobi -ppe_sub_pc_type ilu)
 mpswedge_other_pc(ml -ppe_pc_type ml)
 # PETSc's matrix options are read when the PPE matrices are made, in the first step: accepted
-# and obeyed (the matrix's view is printed), and a misspelt one is still caught then.
+# and obeyed (the matrix's view is printed); a misspelt one is still caught then (below,
+# bad_input_misspelt_mat_option).
 add_test(NAME solver_mat_view
          COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 $<TARGET_FILE:mpswedge> -case wedge45 -dp 0.05
                  -t_end 0.004 -output_interval 0 -mat_view ::ascii_info -mat_no_inode
@@ -99,12 +100,6 @@ add_test(NAME solver_mat_view
 set_tests_properties(solver_mat_view PROPERTIES ENVIRONMENT "${MPIEXEC_ENV}" PROCESSORS 2
                      PASS_REGULAR_EXPRESSION "Mat Object: 2 MPI processes.*type: mpiaij.*rows=[0-9]+.*mpswedge: [0-9]+ steps in"
                      FAIL_REGULAR_EXPRESSION "PETSC ERROR")
-add_test(NAME bad_input_misspelt_mat_option
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.sh "unknown option\\(s\\): -mat_no_inodes "
-                 ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 1 $<TARGET_FILE:mpswedge> -case wedge45 -dp 0.05
-                 -t_end 0.004 -mat_no_inodes
-                 -output_dir ${CMAKE_CURRENT_BINARY_DIR}/bad_input_misspelt_mat_option)
-set_tests_properties(bad_input_misspelt_mat_option PROPERTIES ENVIRONMENT "${MPIEXEC_ENV}")
 
 # Bad input: the program must exit non-zero with a message naming the option and the range,
 # before it makes its output directory (each test has its own, which must not appear).
@@ -138,14 +133,19 @@ mpswedge_bad_input(gamma_dt_too_small "-ppe_gamma_dt 1e-05: the density weight .
 # CG on the default (non-symmetric) Neumann wall rows would break down at the first solve:
 # refused at set-up, with what to use instead.
 mpswedge_bad_input(cg_neumann_walls "-ppe_ksp_type cg needs a symmetric matrix.*allowed: -wall_pressure poisson" -case wedge45 -dp 0.05 -ppe_ksp_type cg)
-# A misspelt option of a sub-solver is caught after the first solve, the only time PETSc
-# reads those (the output directory exists by then).
-add_test(NAME bad_input_misspelt_level_option
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.sh "unknown option\\(s\\): -ppe_mg_levels_ksp_max_itt "
-                 ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 1 $<TARGET_FILE:mpswedge> -case wedge45 -dp 0.05
-                 -t_end 0.004 -ppe_pc_type gamg -ppe_mg_levels_ksp_max_itt 3
-                 -output_dir ${CMAKE_CURRENT_BINARY_DIR}/bad_input_misspelt_level_option)
-set_tests_properties(bad_input_misspelt_level_option PROPERTIES ENVIRONMENT "${MPIEXEC_ENV}")
+# Misspelt options that PETSc reads only in the first step (a sub-solver's, made in the PC's
+# set-up; the PPE matrices', made in the assembly) are caught after the first solve: the
+# output directory exists by then.
+function(mpswedge_bad_input_first_step name pattern)
+  add_test(NAME bad_input_${name}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.sh "${pattern}"
+                   ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 1 $<TARGET_FILE:mpswedge> -case wedge45 -dp 0.05
+                   -t_end 0.004 ${ARGN} -output_dir ${CMAKE_CURRENT_BINARY_DIR}/bad_input_${name})
+  set_tests_properties(bad_input_${name} PROPERTIES ENVIRONMENT "${MPIEXEC_ENV}")
+endfunction()
+mpswedge_bad_input_first_step(misspelt_level_option "unknown option\\(s\\): -ppe_mg_levels_ksp_max_itt "
+                              -ppe_pc_type gamg -ppe_mg_levels_ksp_max_itt 3)
+mpswedge_bad_input_first_step(misspelt_mat_option "unknown option\\(s\\): -mat_no_inodes " -mat_no_inodes)
 mpswedge_bad_input(pc_lag_preonly "-ppe_pc_lag 2 with -ppe_ksp_type preonly" -case wedge45 -ppe_pc_lag 2 -ppe_ksp_type preonly)
 
 # Snapshots, restart and the post-processor, on one 2-rank run (the fixture).
