@@ -1,4 +1,4 @@
-// The Simulation's snapshots and restart (the HDF5 format itself is in snapshot.cpp).
+// The Simulation's snapshots and restart (the HDF5 format itself is in snapshot.cpp, on hdf5_rows.cpp).
 #include "mpswedge/simulation.hpp"
 
 #include <cmath>

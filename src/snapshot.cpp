@@ -1,8 +1,8 @@
 #include "mpswedge/snapshot.hpp"
 
+#include "mpswedge/hdf5_rows.hpp"
 #include "mpswedge/output.hpp"
 
-#include <dirent.h>
 #include <hdf5.h>
 #include <petscsf.h>
 
@@ -22,20 +22,6 @@ constexpr long kVersion = 2;  // 2: the history has Fy_contact and the fluid's e
 // -energy_budget sums so far, one root attribute per phase (RunState::budget).
 const char *const kBudgetNames[4] = {"energy_budget_predict", "energy_budget_collide", "energy_budget_correct",
                                      "energy_budget_shift"};
-
-// Closes an HDF5 handle when it goes out of scope.
-struct Handle {
-  hid_t id;
-  herr_t (*close)(hid_t);
-  Handle(hid_t h, herr_t (*c)(hid_t)) : id(h), close(c) {}
-  ~Handle() {
-    if (id >= 0) close(id);
-  }
-  Handle(const Handle &) = delete;
-  Handle &operator=(const Handle &) = delete;
-  operator hid_t() const { return id; }
-  bool ok() const { return id >= 0; }
-};
 
 // The id range split in contiguous blocks over the ranks, and the star forest from each
 // rank's owned particles (leaves) to the block entries of their ids (roots).
@@ -87,100 +73,6 @@ std::vector<double> interleave(const std::vector<double> &a, const std::vector<d
     out[2 * i + 1] = b[i];
   }
   return out;
-}
-
-// Collective transfer of this rank's rows [first, first + count) of a dataset (none when
-// count is 0: every rank must take part).
-herr_t transferRows(hid_t dset, hid_t space, hid_t type, int rank, hsize_t first, hsize_t count, hsize_t ncomp,
-                    void *buf, bool write) {
-  hsize_t start[2] = {first, 0}, cnt[2] = {count, ncomp};
-  Handle mem(H5Screate_simple(rank, cnt, NULL), H5Sclose);
-  if (count > 0) {
-    if (H5Sselect_hyperslab(space, H5S_SELECT_SET, start, NULL, cnt, NULL) < 0) return -1;
-  } else {
-    H5Sselect_none(space);
-    H5Sselect_none(mem);
-  }
-  Handle xfer(H5Pcreate(H5P_DATASET_XFER), H5Pclose);
-  H5Pset_dxpl_mpio(xfer, H5FD_MPIO_COLLECTIVE);
-  return write ? H5Dwrite(dset, type, mem, space, xfer, buf) : H5Dread(dset, type, mem, space, xfer, buf);
-}
-
-// Collective write of rows [first, first + count) of an (n x ncomp) dataset.
-herr_t writeRows(hid_t file, const char *name, hid_t type, hsize_t n, hsize_t ncomp, hsize_t first, hsize_t count,
-                 const void *buf) {
-  const int rank = ncomp > 1 ? 2 : 1;
-  hsize_t dims[2] = {n, ncomp};
-  Handle space(H5Screate_simple(rank, dims, NULL), H5Sclose);
-  Handle dset(H5Dcreate2(file, name, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose);
-  if (!space.ok() || !dset.ok()) return -1;
-  if (n == 0) return 0;  // an empty dataset has no storage to write (the history at step 0)
-  return transferRows(dset, space, type, rank, first, count, ncomp, const_cast<void *>(buf), true);
-}
-
-// Collective read of rows [first, first + count); the dataset must have n rows of ncomp.
-herr_t readRows(hid_t file, const char *name, hid_t type, hsize_t n, hsize_t ncomp, hsize_t first, hsize_t count,
-                void *buf) {
-  if (H5Lexists(file, name, H5P_DEFAULT) <= 0) return -2;
-  Handle dset(H5Dopen2(file, name, H5P_DEFAULT), H5Dclose);
-  if (!dset.ok()) return -2;
-  Handle space(H5Dget_space(dset), H5Sclose);
-  const int rank = ncomp > 1 ? 2 : 1;
-  hsize_t dims[2] = {0, 1};
-  if (H5Sget_simple_extent_ndims(space) != rank) return -3;
-  H5Sget_simple_extent_dims(space, dims, NULL);
-  if (dims[0] != n || (rank == 2 && dims[1] != ncomp)) return -3;
-  if (n == 0) return 0;
-  return transferRows(dset, space, type, rank, first, count, ncomp, buf, false) < 0 ? -4 : 0;
-}
-
-// Length of a 1-D dataset, -1 when absent.
-long datasetLength(hid_t file, const char *name) {
-  if (H5Lexists(file, name, H5P_DEFAULT) <= 0) return -1;
-  Handle dset(H5Dopen2(file, name, H5P_DEFAULT), H5Dclose);
-  Handle space(H5Dget_space(dset), H5Sclose);
-  hsize_t dims[2] = {0, 0};
-  if (H5Sget_simple_extent_ndims(space) != 1) return -1;
-  H5Sget_simple_extent_dims(space, dims, NULL);
-  return static_cast<long>(dims[0]);
-}
-
-herr_t writeAttr(hid_t obj, const char *name, double v) {
-  Handle space(H5Screate(H5S_SCALAR), H5Sclose);
-  Handle a(H5Acreate2(obj, name, H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
-  return a.ok() ? H5Awrite(a, H5T_NATIVE_DOUBLE, &v) : -1;
-}
-herr_t writeAttr(hid_t obj, const char *name, long v) {
-  Handle space(H5Screate(H5S_SCALAR), H5Sclose);
-  Handle a(H5Acreate2(obj, name, H5T_NATIVE_LONG, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
-  return a.ok() ? H5Awrite(a, H5T_NATIVE_LONG, &v) : -1;
-}
-herr_t writeAttr(hid_t obj, const char *name, const std::string &v) {
-  Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
-  H5Tset_size(type, v.size() + 1);
-  Handle space(H5Screate(H5S_SCALAR), H5Sclose);
-  Handle a(H5Acreate2(obj, name, type, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
-  return a.ok() ? H5Awrite(a, type, v.c_str()) : -1;
-}
-bool readAttr(hid_t obj, const char *name, double &v) {
-  if (H5Aexists(obj, name) <= 0) return false;
-  Handle a(H5Aopen(obj, name, H5P_DEFAULT), H5Aclose);
-  return H5Aread(a, H5T_NATIVE_DOUBLE, &v) >= 0;
-}
-bool readAttr(hid_t obj, const char *name, long &v) {
-  if (H5Aexists(obj, name) <= 0) return false;
-  Handle a(H5Aopen(obj, name, H5P_DEFAULT), H5Aclose);
-  return H5Aread(a, H5T_NATIVE_LONG, &v) >= 0;
-}
-bool readAttr(hid_t obj, const char *name, std::string &v) {
-  if (H5Aexists(obj, name) <= 0) return false;
-  Handle a(H5Aopen(obj, name, H5P_DEFAULT), H5Aclose);
-  Handle type(H5Aget_type(a), H5Tclose);
-  std::vector<char> buf(H5Tget_size(type) + 1, 0);
-  Handle mtype(H5Tcopy(type), H5Tclose);
-  if (H5Aread(a, mtype, buf.data()) < 0) return false;
-  v = buf.data();
-  return true;
 }
 
 // Every parameter that defines the run, as attributes of the file's root group.
@@ -499,67 +391,6 @@ PetscErrorCode checkRestartCompatible(MPI_Comm comm, const std::string &path, co
              path.c_str(), count, changes.c_str());
   if (count)
     PetscCall(PetscPrintf(comm, "mpswedge: -restart with changed physics (-restart_allow_changes): %s\n", changes.c_str()));
-  PetscFunctionReturn(PETSC_SUCCESS);
-}
-
-std::vector<SnapshotFile> listSnapshots(const std::string &output_dir) {
-  std::vector<SnapshotFile> out;
-  DIR *d = opendir((output_dir + "/snapshots").c_str());
-  if (!d) return out;
-  while (dirent *e = readdir(d)) {
-    long step;
-    const std::string name = e->d_name;
-    if (std::sscanf(e->d_name, "snap_%ld", &step) == 1 && name.size() > 3 && name.compare(name.size() - 3, 3, ".h5") == 0)
-      out.push_back({name, step});
-  }
-  closedir(d);
-  std::sort(out.begin(), out.end(), [](const SnapshotFile &a, const SnapshotFile &b) { return a.step < b.step; });
-  return out;
-}
-
-double snapshotTime(const std::string &path) {
-  H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
-  Handle f(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
-  double t = std::numeric_limits<double>::quiet_NaN();
-  if (!f.ok() || !readAttr(f, "time", t)) return std::numeric_limits<double>::quiet_NaN();
-  return t;
-}
-
-PetscErrorCode writeXdmf(MPI_Comm comm, const std::string &path, long n, const std::vector<SnapshotEntry> &series) {
-  PetscFunctionBeginUser;
-  std::ostringstream x;
-  x << "<?xml version=\"1.0\" ?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
-    << "  <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
-  auto item = [&](const std::string &file, const char *dataset, const char *type, int prec, int ncomp) {
-    x << "     <DataItem Dimensions=\"" << n;
-    if (ncomp > 1) x << " " << ncomp;
-    x << "\" NumberType=\"" << type << "\" Precision=\"" << prec << "\" Format=\"HDF\">" << file << ":/" << dataset
-      << "</DataItem>\n";
-  };
-  for (const auto &e : series) {
-    char t[64];
-    std::snprintf(t, sizeof(t), "%.9g", e.t);
-    x << "   <Grid Name=\"step " << e.step << "\" GridType=\"Uniform\">\n    <Time Value=\"" << t << "\"/>\n"
-      << "    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n << "\" NodesPerElement=\"1\"/>\n"
-      << "    <Geometry GeometryType=\"XY\">\n";
-    item(e.file, "position", "Float", 8, 2);
-    x << "    </Geometry>\n";
-    const struct {
-      const char *name, *type;
-      int prec, ncomp;
-    } attrs[] = {{"pressure", "Float", 8, 1}, {"velocity", "Float", 8, 2},     {"number_density", "Float", 8, 1},
-                 {"free_surface", "Int", 4, 1}, {"kind", "Int", 4, 1},         {"body", "Int", 4, 1},
-                 {"id", "Int", 8, 1}};
-    for (const auto &a : attrs) {
-      x << "    <Attribute Name=\"" << a.name << "\" AttributeType=\"" << (a.ncomp > 1 ? "Vector" : "Scalar")
-        << "\" Center=\"Node\">\n";
-      item(e.file, a.name, a.type, a.prec, a.ncomp);
-      x << "    </Attribute>\n";
-    }
-    x << "   </Grid>\n";
-  }
-  x << "  </Grid>\n </Domain>\n</Xdmf>\n";
-  PetscCall(writeFileAtomic(comm, path, x.str()));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 

@@ -1,0 +1,247 @@
+// The end of a run: the force fits over the window, the decomposition's costs, summary.json,
+// the printed result and the optional particles.csv. Split from simulation.cpp, which steps
+// the run; everything here runs once, after the last step.
+#include "mpswedge/simulation.hpp"
+
+#include "mpswedge/reference.hpp"
+#include "mpswedge/scene.hpp"
+
+#include <petsctime.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace mpswedge {
+
+PetscErrorCode Simulation::finish() {
+  PetscLogDouble now;
+  PetscFunctionBeginUser;
+  PetscCall(force_log_.close());
+  // The last state is always kept when snapshots are on: a run can be extended from it.
+  if ((p_.output_interval > 0 || p_.output_interval_steps > 0) && last_snapshot_step_ != step_)
+    PetscCall(writeSnapshotNow());
+  PetscCall(PetscTime(&now));
+  summary_.wall_seconds = now - wall_start_;
+  summary_.steps = step_;
+  summary_.ppe_iterations_mean = step_ ? double(ppe_its_total_) / step_ : 0;  // over the whole history
+  if (p_.scene == SceneType::Wedge) {
+    const double ts = p_.tSeparation();
+    summary_.fit = fitForce(t_hist_, f_hist_, p_.rho, p_.velocity, p_.window_start * ts, p_.window_end * ts);
+    summary_.fit_exchange = fitForce(t_hist_, fx_hist_, p_.rho, p_.velocity, p_.window_start * ts, p_.window_end * ts);
+    summary_.fit_contact = fitForce(t_hist_, fc_hist_, p_.rho, p_.velocity, p_.window_start * ts, p_.window_end * ts);
+    summary_.energy = energyBalance(t_hist_, f_hist_, fc_hist_, ke_hist_, pe_hist_, p_.velocity,
+                                    p_.window_start * ts, p_.window_end * ts);
+  }
+  // Mean of a history over its rows from `from` (a fraction of the run) to the end.
+  auto tailMean = [](const std::vector<double> &h, double from) {
+    const std::size_t k0 = static_cast<std::size_t>(h.size() * from);
+    double sum = 0;
+    for (std::size_t k = k0; k < h.size(); ++k) sum += h[k];
+    return h.size() > k0 ? sum / double(h.size() - k0) : 0.0;
+  };
+  summary_.bottom_pressure = tailMean(pb_hist_, 0.75);
+  if (p_.scene == SceneType::Immersed) {
+    long fluid = 0;
+    for (std::size_t i = 0; i < s_.owned; ++i) fluid += s_.isFluid(i);
+    PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &fluid, 1, MPI_LONG, MPI_SUM, comm_));
+    // The water actually placed (the lattice less what the wedge displaced) sets the level.
+    const double yk = keelHeight(p_);
+    summary_.still_level = reference::stillLevelAroundWedge(p_.tank_length, yk, p_.deadrise, fluid * p_.dp * p_.dp);
+    summary_.buoyancy = reference::wedgeBuoyancy(p_.rho, p_.gravity, p_.deadrise, summary_.still_level - yk);
+    summary_.force_mean = tailMean(f_hist_, 0.5);
+  }
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &summary_.shift_max_observed, 1, MPI_DOUBLE, MPI_MAX, comm_));
+  PetscCall(decompositionSummary());
+  PetscCall(writeSummary());
+  if (p_.particles_csv) PetscCall(writeParticlesCsv());
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+// The id check of the whole run, and the decomposition's costs per rank (mean and max).
+PetscErrorCode Simulation::decompositionSummary() {
+  PetscMPIInt size;
+  PetscFunctionBeginUser;
+  PetscCallMPI(MPI_Comm_size(comm_, &size));
+  PetscCall(checkParticleIds(comm_, s_, summary_.particles, summary_.ids));
+  summary_.particles_end = static_cast<long>(s_.owned);
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &summary_.particles_end, 1, MPI_LONG, MPI_SUM, comm_));
+  const HaloStats &h = halo_.stats();
+  const double steps = std::max<double>(1, step_);
+  double v[3] = {double(h.ghosts), h.bytes_received / steps, double(h.immigrants) / steps}, mx[3];
+  PetscCallMPI(MPI_Allreduce(v, mx, 3, MPI_DOUBLE, MPI_MAX, comm_));
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, v, 3, MPI_DOUBLE, MPI_SUM, comm_));
+  summary_.ghosts_mean = v[0] / size;
+  summary_.ghosts_max = mx[0];
+  summary_.halo_bytes_per_step_mean = v[1] / size;
+  summary_.halo_bytes_per_step_max = mx[1];
+  summary_.immigrants_per_step = v[2];
+  summary_.imbalance = halo_.imbalance();
+  summary_.repartitions = h.repartitions;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+// Every particle's final state, in id order whatever the rank count (a debugging aid; the
+// snapshots are HDF5). Gathered on rank 0.
+PetscErrorCode Simulation::writeParticlesCsv() {
+  PetscMPIInt rank;
+  constexpr int kw = 10;
+  PetscFunctionBeginUser;
+  PetscCallMPI(MPI_Comm_rank(comm_, &rank));
+  std::vector<double> mine;
+  for (std::size_t i = 0; i < s_.owned; ++i)
+    mine.insert(mine.end(), {double(s_.id[i]), double(s_.kind[i]), double(s_.body[i]), s_.x[i], s_.y[i], s_.u[i],
+                             s_.v[i], s_.p[i], s_.n[i], double(s_.surface[i])});
+  std::vector<double> all;
+  PetscCall(gatherOnRoot(comm_, mine, all));
+  std::string text = "id,kind,body,x,y,u,v,p,n,surface\n";
+  if (rank == 0) {
+    std::vector<std::size_t> order(all.size() / kw);
+    for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return all[a * kw] < all[b * kw]; });
+    char buf[256];
+    for (std::size_t k : order) {
+      const double *r = &all[k * kw];
+      std::snprintf(buf, sizeof(buf), "%lld,%d,%d,%.9g,%.9g,%.6g,%.6g,%.6g,%.6g,%d\n", (long long)r[0], (int)r[1],
+                    (int)r[2], r[3], r[4], r[5], r[6], r[7], r[8], (int)r[9]);
+      text += buf;
+    }
+  }
+  PetscCall(writeFileAtomic(comm_, p_.output_dir + "/particles.csv", text));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode Simulation::writeSummary() {
+  PetscMPIInt size;
+  PetscFunctionBeginUser;
+  PetscCallMPI(MPI_Comm_size(comm_, &size));
+  JsonObject j;
+  j.add("case", p_.case_name);
+  j.add("scene", std::string(sceneName(p_.scene)));
+  j.add("ranks", (long)size);
+  j.add("particles", summary_.particles);
+  j.add("steps", summary_.steps);
+  j.add("t_end", t_);
+  j.add("dp", p_.dp);
+  j.add("dt", p_.dt);
+  {
+    std::string src = p_.dt_auto ? "auto: 0.8 of the CFL and viscous bound" : "given";
+    if (p_.dt_scaled_from.second > 0) {
+      char buf[160];
+      std::snprintf(buf, sizeof(buf), "the case's %g s at dp %g m, scaled with -dp", p_.dt_scaled_from.first,
+                    p_.dt_scaled_from.second);
+      src = buf;
+    }
+    j.add("dt_source", src);
+  }
+  j.add("ppe_gamma_dt", p_.ppe_gamma_dt);
+  j.add("ppe_density_weight", p_.densityWeight());
+  j.add("courant_max_observed", summary_.cfl_max_observed);
+  j.add("shift_max_observed", summary_.shift_max_observed);
+  j.add("t_end_source", std::string(p_.t_end_auto ? "auto: 1.2 t_sep" : "given"));
+  j.add("gravity", p_.gravity);
+  j.add("wall_seconds", summary_.wall_seconds);
+  j.add("completed", std::string(stopped_early_ ? "no: stopped at -wall_time_limit" : "yes"));
+  if (!series_.empty()) j.add("last_snapshot", p_.output_dir + "/" + series_.back().file);
+  j.add("particles_end", summary_.particles_end);
+  j.add("particle_ids", std::string(summary_.ids.ok() ? "identical to the start" : "CHANGED"));
+  j.add("particle_ids_missing", summary_.ids.missing);
+  j.add("particle_ids_duplicated", summary_.ids.duplicated);
+  j.add("ghosts_per_rank_mean", summary_.ghosts_mean);
+  j.add("ghosts_per_rank_max", summary_.ghosts_max);
+  j.add("halo_bytes_per_rank_step_mean", summary_.halo_bytes_per_step_mean);
+  j.add("halo_bytes_per_rank_step_max", summary_.halo_bytes_per_step_max);
+  j.add("migrated_per_step", summary_.immigrants_per_step);
+  j.add("load_imbalance", summary_.imbalance);
+  j.add("repartitions", summary_.repartitions);
+  j.add("ppe_iterations_mean", summary_.ppe_iterations_mean);
+  j.add("ppe_pc_lag", (long)p_.ppe_pc_lag);
+  j.add("ppe_pc_builds", ppe_.preconditionerBuilds());  // in this run (a restart counts from 0)
+  if (p_.scene == SceneType::Wedge) {
+    const double b = p_.deadrise, ts = p_.tSeparation();
+    const ForceFit &f = summary_.fit;
+    j.add("deadrise", b);
+    j.add("placement", std::string(placementName(p_.placement)));
+    j.add("velocity", p_.velocity);
+    j.add("t_sep", ts);
+    j.addRaw("window", "[" + std::to_string(p_.window_start * ts) + ", " + std::to_string(p_.window_end * ts) + "]");
+    j.add("window_samples", (long)f.samples);
+    j.add("force_coefficient", f.coefficient);
+    j.add("force_coefficient_raw", f.raw);
+    j.add("force_coefficient_raw_se", f.raw_se);
+    j.add("force_quadratic", f.quadratic);
+    j.add("force_oscillation", f.oscillation);
+    j.add("exchange_force_coefficient", summary_.fit_exchange.coefficient);
+    j.add("exchange_force_coefficient_raw", summary_.fit_exchange.raw);
+    j.add("contact_force_coefficient_raw", summary_.fit_contact.raw);
+    j.add("energy_gain_window", summary_.energy.gain);
+    j.add("work_pressure_window", summary_.energy.work_pressure);
+    j.add("work_contact_window", summary_.energy.work_contact);
+    j.add("energy_ratio", summary_.energy.ratio());
+    if (p_.energy_budget) {
+      char buf[256];
+      std::snprintf(buf, sizeof(buf), "{\"predict\": %.10g, \"collide\": %.10g, \"correct\": %.10g, \"shift\": %.10g}",
+                    budget_[kPredict], budget_[kCollide], budget_[kCorrect], budget_[kShift]);
+      j.addRaw("energy_budget_window", buf);
+    }
+    j.add("mlm", reference::mlm(b));
+    j.add("wagner", reference::wagner(b));
+    j.add("von_karman", reference::vonKarman(b));
+    j.add("exact_similarity", reference::exactSimilarity(b));
+    j.add("paper_mps", reference::paperMps(b));
+    j.add("error_vs_mlm", f.coefficient / reference::mlm(b) - 1);
+    j.add("error_vs_exact", f.coefficient / reference::exactSimilarity(b) - 1);
+    j.add("raw_error_vs_paper_mps", f.raw / reference::paperMps(b) - 1);
+  }
+  if (p_.scene == SceneType::Immersed) {
+    j.add("deadrise", p_.deadrise);
+    j.add("placement", std::string(placementName(p_.placement)));
+    j.add("wedge_depth", p_.wedge_depth);
+    j.add("still_level", summary_.still_level);
+    j.add("buoyancy", summary_.buoyancy);
+    j.add("force_mean_second_half", summary_.force_mean);
+    j.add("force_error_vs_buoyancy", summary_.force_mean / summary_.buoyancy - 1);
+  }
+  const double p_expected = p_.rho * p_.gravity * (p_.scene == SceneType::Immersed ? summary_.still_level : p_.water_depth);
+  j.add("bottom_pressure", summary_.bottom_pressure);
+  j.add("bottom_pressure_hydrostatic", p_expected);
+  j.add("front", summary_.front);
+  PetscCall(writeFileAtomic(comm_, p_.output_dir + "/summary.json", j.str()));
+
+  PetscCall(PetscPrintf(comm_, "mpswedge: %ld steps in %.1f s (%.3g s per step, %.3g us per particle-step), PPE %.1f iterations per step\n",
+                        summary_.steps, summary_.wall_seconds, summary_.wall_seconds / std::max(1L, summary_.steps),
+                        1e6 * summary_.wall_seconds / std::max(1L, summary_.steps) / std::max(1L, summary_.particles),
+                        summary_.ppe_iterations_mean));
+  if (p_.scene == SceneType::Wedge) {
+    const double b = p_.deadrise;
+    const ForceFit &f = summary_.fit;
+    PetscCall(PetscPrintf(comm_,
+                          "force coefficient C = F/(rho V^3 t) over [%.3f, %.3f] s (%d samples):\n"
+                          "  fitted (slamming part) %.4f   raw mean %.4f +- %.4f (noise, batch means)   oscillation %.3f\n"
+                          "  collisions with the wedge add %.4f (raw); energy the fluid gained over the window / work of the wall pressures %.3f\n"
+                          "  MLM %.4f (error %+.1f%%)   exact similarity %.4f   paper MPS %.2f   Wagner %.3f   von Karman %.3f\n",
+                          p_.window_start * p_.tSeparation(), p_.window_end * p_.tSeparation(), f.samples,
+                          f.coefficient, f.raw, f.raw_se, f.oscillation, summary_.fit_contact.raw,
+                          summary_.energy.ratio(), reference::mlm(b), 100 * (f.coefficient / reference::mlm(b) - 1),
+                          reference::exactSimilarity(b), reference::paperMps(b), reference::wagner(b),
+                          reference::vonKarman(b)));
+    // Only the pairwise (P_j + P_i) gradient defines the momentum-exchange force.
+    if (std::isfinite(summary_.fit_exchange.raw))
+      PetscCall(PetscPrintf(comm_, "  momentum exchange: fitted %.4f, raw %.4f\n", summary_.fit_exchange.coefficient,
+                            summary_.fit_exchange.raw));
+  }
+  if (p_.scene == SceneType::Immersed)
+    PetscCall(PetscPrintf(comm_,
+                          "wedge at rest, keel %g m below the water line: Fy %.4g N/m (mean over the second half) against "
+                          "Archimedes %.4g N/m at the still level %.5f m (error %+.2f%%)\n",
+                          p_.wedge_depth, summary_.force_mean, summary_.buoyancy, summary_.still_level,
+                          100 * (summary_.force_mean / summary_.buoyancy - 1)));
+  PetscCall(PetscPrintf(comm_, "  particle ids at the end: %s (%ld particles; %ld missing, %ld duplicated)\n",
+                        summary_.ids.ok() ? "identical to the start" : "CHANGED", summary_.particles_end,
+                        summary_.ids.missing, summary_.ids.duplicated));
+  PetscCall(PetscPrintf(comm_, "  bottom pressure %.2f Pa (rho g d = %.2f Pa), outputs in %s\n",
+                        summary_.bottom_pressure, p_expected, p_.output_dir.c_str()));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+}  // namespace mpswedge
