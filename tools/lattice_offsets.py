@@ -7,7 +7,10 @@ away). The spread of the coefficient over such offsets is a discretisation error
 run at that dp, which one run cannot show. For each (deadrise, gravity, dp, offset) this runs
   mpirun -n R mpswedge -case wedgeB -dp DP -dt DT(DP) -gravity G -wedge_x C+OFF*DP -t_end auto -output_interval 0
 (dt scaled from the paper's 0.0002 s at 0.005 m, as tools/bench_accuracy.py does; C the
-tank centre of the cases, 1.5 m). Offsets are in units of dp; 0 is the cases' own placement
+tank centre, 1.5 m in the cases' tank). --tank-length L and --water-depth D run the same in
+another tank (-tank_length L -water_depth D -tank_height D+0.5, the wedge at L/2): with the
+same offsets, the paired differences against the cases' tank measure what its finite size
+does to the force (their runs are keyed ...-L<L>-D<D>). Offsets are in units of dp; 0 is the cases' own placement
 (the keel between two lattice columns), 0.5 puts the keel over a column, and by symmetry
 an offset s and 1 - s are mirror images. Finished runs are kept in OUT/runs and reused.
 
@@ -30,8 +33,22 @@ sys.path.insert(0, os.path.join(ROOT, "tools"))
 from mpslog import EXACT, PAPER_MPS, mpirun, paper_dt, run_or_exit  # noqa: E402
 
 
+def tank_options(args):
+    """The tank's options and the runs' key suffix: empty for the cases' own tank (3 m x 1 m)."""
+    opts, tag = [], ""
+    if args.tank_length is not None:
+        opts += ["-tank_length", repr(args.tank_length)]
+        tag += f"-L{args.tank_length:g}"
+    if args.water_depth is not None:
+        # The tank stays 0.5 m higher than the water, as in the cases (1.5 m for 1 m of water).
+        opts += ["-water_depth", repr(args.water_depth), "-tank_height", repr(args.water_depth + 0.5)]
+        tag += f"-D{args.water_depth:g}"
+    return opts, tag
+
+
 def one(args, b, g, dp, off):
-    key = f"w{b}-dp{dp:g}-g{g:g}-x{off:g}"
+    topts, tag = tank_options(args)
+    key = f"w{b}-dp{dp:g}-g{g:g}-x{off:g}{tag}"
     out = os.path.join(args.out, "runs", key)
     summ = os.path.join(out, "summary.json")
     if not os.path.exists(summ):
@@ -39,7 +56,7 @@ def one(args, b, g, dp, off):
         dt = paper_dt(dp)
         cmd = mpirun(args.ranks) + [args.exe, "-case", f"wedge{b}", "-dp", repr(dp), "-dt", repr(dt), "-gravity", repr(g),
                                     "-wedge_x", repr(args.centre + off * dp), "-t_end", "auto", "-output_interval", "0",
-                                    "-output_dir", out, "-progress_interval", "100000"]
+                                    "-output_dir", out, "-progress_interval", "100000"] + topts
         run_or_exit(cmd)
         print(f"{key}: done", flush=True)
     s = json.load(open(summ))
@@ -52,11 +69,17 @@ def main():
     ap.add_argument("--dp", type=float, nargs="+", default=[0.02, 0.01, 0.005])
     ap.add_argument("--gravity", type=float, nargs="+", default=[9.81, 0.0])
     ap.add_argument("--offsets", type=float, nargs="+", default=[0.0, 0.25, 0.5])
-    ap.add_argument("--centre", type=float, default=1.5, help="keel x of offset 0 (m): the cases' tank centre")
+    ap.add_argument("--centre", type=float, default=None,
+                    help="keel x of offset 0 (m); default the tank centre (1.5 m in the cases' tank)")
+    ap.add_argument("--tank-length", type=float, default=None, help="tank length (m); default the cases' 3 m")
+    ap.add_argument("--water-depth", type=float, default=None,
+                    help="water depth (m), the tank 0.5 m higher; default the cases' 1 m")
     ap.add_argument("--ranks", type=int, default=2)
     ap.add_argument("--exe", default=os.path.join(ROOT, "build", "mpswedge"))
     ap.add_argument("--out", default=os.path.join(ROOT, "out", "lattice-offsets"))
     args = ap.parse_args()
+    if args.centre is None:
+        args.centre = 0.5 * (args.tank_length if args.tank_length is not None else 3.0)
     if any(o < 0 or o > 0.5 for o in args.offsets):
         sys.exit("--offsets: each in [0, 0.5] (units of dp; s and 1 - s are mirror images)")
     offs = " | ".join(f"offset {o:g} dp" for o in args.offsets)
@@ -90,7 +113,8 @@ def main():
     lines += ["", "Each cell: raw coefficient (oscillation). Reference: the paper's Table 1 MPS value with gravity, "
               "the exact similarity value without.", "", "Observed order of the means:"] + orders
     os.makedirs(args.out, exist_ok=True)
-    name = "offsets_g{}_b{}.md".format("-".join(f"{g:g}" for g in args.gravity), "-".join(map(str, args.deadrise)))
+    name = "offsets_g{}_b{}{}.md".format("-".join(f"{g:g}" for g in args.gravity), "-".join(map(str, args.deadrise)),
+                                         tank_options(args)[1])
     open(os.path.join(args.out, name), "w").write("\n".join(lines) + "\n")
     print("\n".join(lines))
 
