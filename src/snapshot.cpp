@@ -8,11 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
-#include <cstdio>
 #include <cstring>
-#include <functional>
-#include <sstream>
 
 namespace mpswedge {
 

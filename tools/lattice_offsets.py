@@ -33,29 +33,45 @@ sys.path.insert(0, os.path.join(ROOT, "tools"))
 from mpslog import EXACT, PAPER_MPS, mpirun, paper_dt, run_or_exit  # noqa: E402
 
 
+# The cases' tank (cases/wedge*.case): 3 m long, 1 m of water, 1.5 m high.
+CASES_TANK_LENGTH, CASES_WATER_DEPTH = 3.0, 1.0
+
+
 def tank_options(args):
-    """The tank's options and the runs' key suffix: empty for the cases' own tank (3 m x 1 m)."""
-    opts, tag = [], ""
-    if args.tank_length is not None:
-        opts += ["-tank_length", repr(args.tank_length)]
-        tag += f"-L{args.tank_length:g}"
-    if args.water_depth is not None:
-        # The tank stays 0.5 m higher than the water, as in the cases (1.5 m for 1 m of water).
-        opts += ["-water_depth", repr(args.water_depth), "-tank_height", repr(args.water_depth + 0.5)]
-        tag += f"-D{args.water_depth:g}"
-    return opts, tag
+    """The tank's options and the runs' key suffix: none for the cases' own tank. Another tank
+    is always keyed by both sizes (the cases' value filling the one not given), so that the
+    same tank has one key however it was asked for."""
+    if args.tank_length is None and args.water_depth is None:
+        return [], ""
+    length = CASES_TANK_LENGTH if args.tank_length is None else args.tank_length
+    depth = CASES_WATER_DEPTH if args.water_depth is None else args.water_depth
+    # The tank stays 0.5 m higher than the water, as in the cases (1.5 m for 1 m of water).
+    opts = ["-tank_length", repr(length), "-water_depth", repr(depth), "-tank_height", repr(depth + 0.5)]
+    return opts, f"-L{length:g}-D{depth:g}"
+
+
+def keel_centre(args):
+    """Keel x of offset 0: --centre, or the middle of the tank."""
+    if args.centre is not None:
+        return args.centre
+    return 0.5 * (CASES_TANK_LENGTH if args.tank_length is None else args.tank_length)
+
+
+def run_key(b, g, dp, off, tag=""):
+    """The directory name of one run under OUT/runs (tag: tank_options' suffix)."""
+    return f"w{b}-dp{dp:g}-g{g:g}-x{off:g}{tag}"
 
 
 def one(args, b, g, dp, off):
     topts, tag = tank_options(args)
-    key = f"w{b}-dp{dp:g}-g{g:g}-x{off:g}{tag}"
+    key = run_key(b, g, dp, off, tag)
     out = os.path.join(args.out, "runs", key)
     summ = os.path.join(out, "summary.json")
     if not os.path.exists(summ):
         os.makedirs(out, exist_ok=True)
         dt = paper_dt(dp)
         cmd = mpirun(args.ranks) + [args.exe, "-case", f"wedge{b}", "-dp", repr(dp), "-dt", repr(dt), "-gravity", repr(g),
-                                    "-wedge_x", repr(args.centre + off * dp), "-t_end", "auto", "-output_interval", "0",
+                                    "-wedge_x", repr(keel_centre(args) + off * dp), "-t_end", "auto", "-output_interval", "0",
                                     "-output_dir", out, "-progress_interval", "100000"] + topts
         run_or_exit(cmd)
         print(f"{key}: done", flush=True)
@@ -78,8 +94,6 @@ def main():
     ap.add_argument("--exe", default=os.path.join(ROOT, "build", "mpswedge"))
     ap.add_argument("--out", default=os.path.join(ROOT, "out", "lattice-offsets"))
     args = ap.parse_args()
-    if args.centre is None:
-        args.centre = 0.5 * (args.tank_length if args.tank_length is not None else 3.0)
     if any(o < 0 or o > 0.5 for o in args.offsets):
         sys.exit("--offsets: each in [0, 0.5] (units of dp; s and 1 - s are mirror images)")
     offs = " | ".join(f"offset {o:g} dp" for o in args.offsets)

@@ -32,13 +32,12 @@ import lattice_offsets  # noqa: E402
 
 def run(args, out, length, depth, b, g, dp, off):
     """(raw coefficient, oscillation) of one run; length/depth None: the cases' tank."""
-    ns = SimpleNamespace(exe=args.exe, ranks=args.ranks, out=out, tank_length=length, water_depth=depth,
-                         centre=0.5 * (length if length is not None else 3.0))
+    ns = SimpleNamespace(exe=args.exe, ranks=args.ranks, out=out, tank_length=length, water_depth=depth, centre=None)
     return lattice_offsets.one(ns, b, g, dp, off)
 
 
 def base_run(args, b, g, dp, off):
-    key = f"w{b}-dp{dp:g}-g{g:g}-x{off:g}"
+    key = lattice_offsets.run_key(b, g, dp, off)
     for d in args.base:
         if os.path.exists(os.path.join(d, "runs", key, "summary.json")):
             return run(args, d, None, None, b, g, dp, off)
