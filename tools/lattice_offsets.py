@@ -62,6 +62,12 @@ def run_key(b, g, dp, off, tag=""):
     return f"w{b}-dp{dp:g}-g{g:g}-x{off:g}{tag}"
 
 
+def check_offsets(offsets):
+    """Stops naming --offsets unless each lies in [0, 0.5]."""
+    if any(o < 0 or o > 0.5 for o in offsets):
+        sys.exit("--offsets: each in [0, 0.5] (units of dp; s and 1 - s are mirror images)")
+
+
 def one(args, b, g, dp, off):
     topts, tag = tank_options(args)
     key = run_key(b, g, dp, off, tag)
@@ -94,8 +100,7 @@ def main():
     ap.add_argument("--exe", default=os.path.join(ROOT, "build", "mpswedge"))
     ap.add_argument("--out", default=os.path.join(ROOT, "out", "lattice-offsets"))
     args = ap.parse_args()
-    if any(o < 0 or o > 0.5 for o in args.offsets):
-        sys.exit("--offsets: each in [0, 0.5] (units of dp; s and 1 - s are mirror images)")
+    check_offsets(args.offsets)
     offs = " | ".join(f"offset {o:g} dp" for o in args.offsets)
     lines = [f"| deadrise | gravity | dp | {offs} | mean | spread (max - min) / mean | mean vs reference |",
              "|---" * (5 + len(args.offsets)) + "|"]

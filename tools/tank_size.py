@@ -65,6 +65,7 @@ def main():
         if length <= 0 or depth <= 0:
             sys.exit(f"--tanks {t}: L and D must be positive")
         tanks.append((length, depth))
+    lattice_offsets.check_offsets(args.offsets)
     lines = ["| gravity | deadrise | dp | tank L x D (m) | mean over offsets | paired difference vs 3 x 1 | in % | per offset |",
              "|---|---|---|---|---|---|---|---|"]
     for g in args.gravity:
