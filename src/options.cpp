@@ -167,6 +167,7 @@ const char *const kSchemes[] = {"paper", "consistent", "Scheme", "", NULL};
 const char *const kConsistentOperators[] = {"laplacian", "product", "ConsistentOperator", "", NULL};
 const char *const kConsistentWeights[] = {"mps", "kernel", "quadratic", "ConsistentWeight", "", NULL};
 const char *const kCollisionModes[] = {"velocity", "position", "CollisionMode", "", NULL};
+const char *const kWallVelocities[] = {"rigid", "slip", "normal", "WallVelocity", "", NULL};
 const char *const kMotions[] = {"prescribed", "table", "free", "MotionKind", "", NULL};
 const char *const kBodies[] = {"wedge", "cylinder", "points", "BodyShape", "", NULL};
 }  // namespace
@@ -181,6 +182,7 @@ const char *schemeName(Scheme s) { return kSchemes[static_cast<int>(s)]; }
 const char *consistentOperatorName(ConsistentOperator o) { return kConsistentOperators[static_cast<int>(o)]; }
 const char *consistentWeightName(ConsistentWeight w) { return kConsistentWeights[static_cast<int>(w)]; }
 const char *collisionModeName(CollisionMode m) { return kCollisionModes[static_cast<int>(m)]; }
+const char *wallVelocityName(WallVelocity w) { return kWallVelocities[static_cast<int>(w)]; }
 const char *motionName(MotionKind m) { return kMotions[static_cast<int>(m)]; }
 const char *bodyShapeName(BodyShape b) { return kBodies[static_cast<int>(b)]; }
 
@@ -258,6 +260,7 @@ PetscErrorCode processOptions(MPI_Comm comm, Params &p) {
   PetscEnum wall_pressure = static_cast<PetscEnum>(p.wall_pressure), gradient = static_cast<PetscEnum>(p.pressure_gradient);
   PetscEnum scheme = static_cast<PetscEnum>(p.scheme), c_operator = static_cast<PetscEnum>(p.consistent_operator);
   PetscEnum c_weight = static_cast<PetscEnum>(p.consistent_weight), c_collisions = static_cast<PetscEnum>(p.consistent_collisions);
+  PetscEnum c_wall = static_cast<PetscEnum>(p.consistent_wall_velocity);
   PetscEnum scene = static_cast<PetscEnum>(p.scene), placement = static_cast<PetscEnum>(p.placement);
   PetscEnum motion = static_cast<PetscEnum>(p.motion), body = static_cast<PetscEnum>(p.body);
   char body_points[PETSC_MAX_PATH_LEN] = "", probes[PETSC_MAX_PATH_LEN] = "";
@@ -322,7 +325,7 @@ PetscErrorCode processOptions(MPI_Comm comm, Params &p) {
   PetscCall(PetscOptionsReal("-consistent_stabilisation", "-consistent_operator product: weight of the compact Laplacian added to D G, in (0, 100]", "", p.consistent_stabilisation, &p.consistent_stabilisation, NULL));
   PetscCall(PetscOptionsReal("-consistent_relaxation_time", "-scheme consistent: time (s) over which the source removes the divergence the last correction left and the density deviation, >= dt; 0: one step (the divergence made in a step is always removed at once)", "", p.consistent_relaxation_time, &p.consistent_relaxation_time, NULL));
   PetscCall(PetscOptionsReal("-consistent_shift_gain", "-scheme consistent: largest gain of the shift on any lattice mode, in [0, 2) (1: none overshoots from one step to the next; 0: no limit); the velocity form's |u| dt is limited to keep it", "", p.consistent_shift_gain, &p.consistent_shift_gain, NULL));
-  PetscCall(logical("-consistent_wall_slip", "-scheme consistent: walls enter the divergence with their own normal velocity and, along them, the mean velocity of the water within re (free slip)", p.consistent_wall_slip));
+  PetscCall(PetscOptionsEnum("-consistent_wall_velocity", "-scheme consistent: the velocity a wall neighbour shows the divergence, rigid (its own), slip (its own normal one and the mean of the water's within re along it) or normal (each pair's relative velocity along the wall's normal only)", "", kWallVelocities, c_wall, &c_wall, NULL));
   PetscCall(logical("-consistent_surface_blend", "-scheme consistent: PPE rows (fluid and wall) blend into P = 0 as n/n0 falls from surface_beta to surface_beta_low", p.consistent_surface_blend));
   PetscCall(PetscOptionsEnum("-consistent_collisions", "-scheme consistent: collisions by velocity (restitution kick, the paper's) or position (pair moved apart, velocities kept)", "", kCollisionModes, c_collisions, &c_collisions, NULL));
   PetscCall(PetscOptionsEnum("-ppe_divergence", "divergence in the PPE source: standard (MPS operator) or density_rate (from Dn/Dt, Khayyer & Gotoh 2009)", "", kDivergences, divergence, &divergence, NULL));
@@ -380,6 +383,7 @@ PetscErrorCode processOptions(MPI_Comm comm, Params &p) {
   p.consistent_operator = static_cast<ConsistentOperator>(c_operator);
   p.consistent_weight = static_cast<ConsistentWeight>(c_weight);
   p.consistent_collisions = static_cast<CollisionMode>(c_collisions);
+  p.consistent_wall_velocity = static_cast<WallVelocity>(c_wall);
   p.motion = static_cast<MotionKind>(motion);
   p.body = static_cast<BodyShape>(body);
   p.body_points = body_points;

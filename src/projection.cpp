@@ -90,13 +90,18 @@ void wallSlipVelocity(const ParticleStore &s, const NeighbourList &nb, double re
 }
 
 void projectionDivergence(const ParticleStore &s, const ProjectionWeights &w, std::vector<double> &out,
-                          const std::vector<double> *wu, const std::vector<double> *wv) {
+                          WallVelocity walls, const std::vector<double> *wu, const std::vector<double> *wv) {
   out.assign(s.owned, 0);
-  const bool slip = wu && wv;
+  const bool slip = walls == WallVelocity::Slip && wu && wv, normal = walls == WallVelocity::Normal;
   for (std::size_t i = 0; i < s.owned; ++i) {
     double sum = 0;
     for (std::size_t k = w.offset[i]; k < w.offset[i + 1]; ++k) {
       const std::size_t j = w.index[k];
+      if (normal && s.isWall(j)) {  // (a_ij . n) ((u_j - u_i) . n): the pair's slide left out
+        const double nx = s.nx[j], ny = s.ny[j];
+        sum += (w.ax[k] * nx + w.ay[k] * ny) * ((s.u[j] - s.u[i]) * nx + (s.v[j] - s.v[i]) * ny);
+        continue;
+      }
       const bool wall = slip && s.isWall(j);
       const double uj = wall ? (*wu)[j] : s.u[j], vj = wall ? (*wv)[j] : s.v[j];
       sum += w.ax[k] * (uj - s.u[i]) + w.ay[k] * (vj - s.v[i]);

@@ -306,19 +306,20 @@ PetscErrorCode Simulation::rememberDivergenceLeft() {
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-// D u of the current velocities with this step's weights; with -consistent_wall_slip the
-// walls show it their normal velocity and the water's along them (wallSlipVelocity).
+// D u of the current velocities with this step's weights, the walls seen as
+// -consistent_wall_velocity says (with slip: their normal velocity and the water's along
+// them, wallSlipVelocity).
 PetscErrorCode Simulation::consistentDivergence() {
   PetscFunctionBeginUser;
-  if (!p_.consistent_wall_slip) {
-    projectionDivergence(s_, proj_weights_, work_a_);
+  if (p_.consistent_wall_velocity != WallVelocity::Slip) {
+    projectionDivergence(s_, proj_weights_, work_a_, p_.consistent_wall_velocity);
     PetscFunctionReturn(PETSC_SUCCESS);
   }
   wallSlipVelocity(s_, nb_, c_.re_n, slip_u_, slip_v_);
   Stages *st;
   PetscCall(stages(&st));
   PetscCall(inStage(st->halo, [&] { return halo_.refresh(s_, {&slip_u_, &slip_v_}); }));
-  projectionDivergence(s_, proj_weights_, work_a_, &slip_u_, &slip_v_);
+  projectionDivergence(s_, proj_weights_, work_a_, WallVelocity::Slip, &slip_u_, &slip_v_);
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 

@@ -114,7 +114,8 @@ std::vector<RunParam<double>> numericParams(const Params &p) {
           {"window_end", p.window_end, kFirst}, {"wedge_depth", p.wedge_depth, kLater}, {"ppe_gamma_dt", p.ppe_gamma_dt, kLater},
           {"consistent_stabilisation", p.consistent_stabilisation, kLater},
           {"consistent_surface_blend", double(p.consistent_surface_blend), kLater},
-          {"consistent_wall_slip", double(p.consistent_wall_slip), kWasOff},
+          // files from before -consistent_wall_velocity: 1 for slip, 0 (absent) for rigid walls
+          {"consistent_wall_slip", double(p.consistent_wall_velocity == WallVelocity::Slip), kWasOff},
           {"consistent_relaxation_time", p.consistent_relaxation_time, kLater},
           {"consistent_shift_gain", p.consistent_shift_gain, kWasOff}, {"initial_relax", double(p.initial_relax), kLater},
           {"velocity_x", p.velocity_x, kLater}, {"body_mass", p.body_mass, kLater}, {"heel", p.heel, kLater},
@@ -132,6 +133,7 @@ std::vector<RunParam<std::string>> namedParams(const Params &p) {
           {"consistent_operator", consistentOperatorName(p.consistent_operator), kLater},
           {"consistent_weight", consistentWeightName(p.consistent_weight), kLater},
           {"consistent_collisions", collisionModeName(p.consistent_collisions), kLater},
+          {"consistent_wall_velocity", wallVelocityName(p.consistent_wall_velocity), kLater},
           {"motion", motionName(p.motion), kLater},
           {"body", bodyShapeName(p.body), kLater},
           {"body_points", p.body_points, kLater},

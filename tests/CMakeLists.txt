@@ -55,6 +55,13 @@ add_test(NAME force_history_1_2_3_ranks_consistent
                  ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:mpswedge>
                  -case wedge45 -scheme consistent -dp 0.02 -dt 0.0008 -t_end 0.08 -ppe_ksp_rtol 1e-12)
 set_tests_properties(force_history_1_2_3_ranks_consistent PROPERTIES ENVIRONMENT "${MPIEXEC_ENV}" PROCESSORS 2 TIMEOUT 600)
+# And with the walls seen by their normal only in D (their normals come to the ghosts with
+# the other fields).
+add_test(NAME force_history_1_2_3_ranks_wall_normal
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/compare_ranks.sh 1e-6 ${CMAKE_CURRENT_BINARY_DIR}/compare_ranks_wall_normal
+                 ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:mpswedge>
+                 -case wedge45 -scheme consistent -consistent_wall_velocity normal -dp 0.02 -dt 0.0008 -t_end 0.08 -ppe_ksp_rtol 1e-12)
+set_tests_properties(force_history_1_2_3_ranks_wall_normal PROPERTIES ENVIRONMENT "${MPIEXEC_ENV}" PROCESSORS 2 TIMEOUT 600)
 
 # Reusing the preconditioner over steps changes the iterations, not the answer: wedge45 at
 # dp 0.02 on 2 ranks (with migrations, which force early set-ups) with a set-up every step
@@ -177,7 +184,7 @@ mpswedge_bad_input(velocity_inf_in_case "-velocity inf \\(in case file .*velocit
 mpswedge_bad_input(dp_nan "-dp nan: must be a finite number" -case wedge45 -dp nan)
 mpswedge_bad_input(rho_minus_inf "-rho -Inf: must be a finite number" -case wedge45 -rho -Inf)
 # A logical option's bad value names the option (PETSc's own message names neither it nor the case file).
-mpswedge_bad_input(logical_not_logical "-consistent_wall_slip maybe: not a logical value; allowed: true, false, yes, no, on, off, 1, 0" -case wedge45 -consistent_wall_slip maybe)
+mpswedge_bad_input(logical_not_logical "-consistent_surface_blend maybe: not a logical value; allowed: true, false, yes, no, on, off, 1, 0" -case wedge45 -consistent_surface_blend maybe)
 mpswedge_bad_input(case_directory "-case .*cases: a directory, not a case file; allowed: .*immersed60" -case ${CMAKE_SOURCE_DIR}/cases)
 mpswedge_bad_input(unknown_case_lists_all "-case nosuch: no such case file; allowed: a file path or one of: cylinder, dambreak, hydrostatic, immersed60, wedge30, wedge30_heel10, wedge30b, wedge45, wedge60, zhao1996" -case nosuch)
 # The body's motion: a negative mass, a table whose t does not increase, free fall without a mass.

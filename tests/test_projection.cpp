@@ -204,14 +204,17 @@ TEST_CASE("wall slip: a uniform stream sliding along a moving wall has D u = 0 w
   std::vector<double> wu, wv, div_rigid, div_slip;
   wallSlipVelocity(s, rest.nb, rest.c.re_n, wu, wv);
   projectionDivergence(s, w, div_rigid);
-  projectionDivergence(s, w, div_slip, &wu, &wv);
-  double e_wall = 0, rigid = 0, slip = 0;
+  projectionDivergence(s, w, div_slip, WallVelocity::Slip, &wu, &wv);
+  std::vector<double> div_normal;
+  projectionDivergence(s, w, div_normal, WallVelocity::Normal);
+  double e_wall = 0, rigid = 0, slip = 0, normal = 0;
   for (std::size_t i = 0; i < s.owned; ++i) {
     if (s.isWall(i)) e_wall = std::max({e_wall, std::fabs(wu[i] - U), std::fabs(wv[i] - W)});
     if (!s.isWall(i) && !s.isFluid(i)) CHECK((wu[i] == s.u[i] && wv[i] == s.v[i]));  // dummies keep theirs
     if (!s.isFluid(i)) continue;
     rigid = std::max(rigid, std::fabs(div_rigid[i]));
     slip = std::max(slip, std::fabs(div_slip[i]));
+    normal = std::max(normal, std::fabs(div_normal[i]));
   }
   // The wall takes the water's tangential velocity and keeps its own normal one, to round-off
   // of a weighted mean of equal values.
@@ -220,4 +223,39 @@ TEST_CASE("wall slip: a uniform stream sliding along a moving wall has D u = 0 w
   // velocity only round-off of sums of ~|U| / dp sized terms remains.
   CHECK(rigid > 0.1 * U / dp);
   CHECK(slip < 1e-11 * U / dp);
+  CHECK(normal < 1e-11 * U / dp);  // each pair's slide left out: the same, pair by pair
+}
+
+TEST_CASE("wall velocity normal: water going through a wall shows the rigid wall's divergence", "[projection]") {
+  // The set of the test above, the water now moving with (0, W2) against a wall moving with
+  // (0, W): the relative velocity is along the wall's normal, so leaving out each pair's
+  // tangential part changes nothing, and D u sees the water going through the wall.
+  const double W = -1.3, W2 = 0.4;
+  auto s = jittered(0.0);
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const int row = static_cast<int>(s.y[i] / dp);
+    if (row <= 1) {
+      s.kind[i] = static_cast<int>(row == 1 ? Kind::Wall : Kind::Dummy);
+      s.nx[i] = 0, s.ny[i] = 1;
+      s.u[i] = 0, s.v[i] = W;
+    } else {
+      s.x[i] += 0.25 * dp * std::sin(12.9898 * i);
+      s.y[i] += 0.25 * dp * std::cos(78.233 * i);
+      s.u[i] = 0, s.v[i] = W2;
+    }
+  }
+  const auto rest = testutil::detectAtRest(s, dp);
+  ProjectionWeights w;
+  projectionWeights(s, rest.nb, rest.c, ConsistentWeight::Quadratic, w);
+  std::vector<double> div_rigid, div_normal;
+  projectionDivergence(s, w, div_rigid);
+  projectionDivergence(s, w, div_normal, WallVelocity::Normal);
+  double largest = 0, diff = 0;
+  for (std::size_t i = 0; i < s.owned; ++i) {
+    if (!s.isFluid(i)) continue;
+    largest = std::max(largest, std::fabs(div_rigid[i]));
+    diff = std::max(diff, std::fabs(div_normal[i] - div_rigid[i]));
+  }
+  CHECK(largest > 0.1 * (W2 - W) / dp);       // the first rows see the water entering the wall
+  CHECK(diff < 1e-12 * (W2 - W) / dp);        // the same sums, to round-off
 }

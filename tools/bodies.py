@@ -16,6 +16,7 @@ import argparse
 import csv
 import math
 import os
+import shlex
 import statistics
 import sys
 
@@ -37,7 +38,7 @@ def window_mean(rs, col, t0, t1):
 def run(args, name, opts):
     out = os.path.join(args.out, name)
     if not args.no_run:
-        run_or_exit(mpirun(args.ranks) + [args.exe] + opts + ["-dp", str(args.dp), "-output_interval", "0",
+        run_or_exit(mpirun(args.ranks) + [args.exe] + opts + shlex.split(args.options) + ["-dp", str(args.dp), "-output_interval", "0",
                                                             "-output_dir", out, "-progress_interval", "100000"])
     return out
 
@@ -171,6 +172,7 @@ def main():
     ap.add_argument("--dp", type=float, default=0.005)
     ap.add_argument("--ranks", type=int, default=2)
     ap.add_argument("--scheme", default="paper")
+    ap.add_argument("--options", default="", help="more mpswedge options for every run (e.g. '-consistent_wall_velocity normal'); name --out after them")
     ap.add_argument("--gravity-off", action="store_true", help="cylinder: the slamming part alone")
     ap.add_argument("--out", default="out/bodies")
     ap.add_argument("--exe", default=os.path.join(ROOT, "build", "mpswedge"))

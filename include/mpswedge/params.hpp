@@ -49,6 +49,10 @@ enum class ConsistentWeight { Mps = 0, Kernel = 1, Quadratic = 2 };
 // How the collision model separates a pair that comes closer than collision_distance:
 // Velocity, Koshizuka's restitution kick; Position, the pair moved apart, velocities kept.
 enum class CollisionMode { Velocity = 0, Position = 1 };
+// The velocity a wall neighbour shows the consistent scheme's divergence: Rigid, its own;
+// Slip, its own normal one and the water's mean along it; Normal, each pair's relative
+// velocity along the wall's normal only (docs/method.md, "The wall's velocity in the divergence").
+enum class WallVelocity { Rigid = 0, Slip = 1, Normal = 2 };
 // The body's outline (outline.hpp): the paper's wedge (with vertical sides above knuckles when
 // -side_height > 0), a circular cylinder, or a polyline read from a file.
 enum class BodyShape { Wedge = 0, Cylinder = 1, Points = 2 };
@@ -91,9 +95,9 @@ struct Params {
   // Product: weight of the compact Laplacian added to D G, which has no hold on the pressure
   // modes the gradient cannot see (checkerboards).
   double consistent_stabilisation = 1;
-  // Walls show the divergence their own normal velocity and the water's tangential one: the
-  // water sliding along a wall is no divergence (docs/method.md, "The wall's slip velocity").
-  PetscBool consistent_wall_slip = PETSC_FALSE;
+  // How walls enter D (WallVelocity): with Slip and Normal the water sliding along a wall is
+  // no divergence.
+  WallVelocity consistent_wall_velocity = WallVelocity::Rigid;
   PetscBool consistent_surface_blend = PETSC_TRUE;  // rows (fluid, wall) blend into P = 0 for n/n0 in [beta_low, beta)
   CollisionMode consistent_collisions = CollisionMode::Position;
   CollisionMode collisionMode() const { return scheme == Scheme::Paper ? CollisionMode::Velocity : consistent_collisions; }
@@ -195,6 +199,7 @@ const char *shiftScaleName(ShiftScale s);
 const char *schemeName(Scheme s);
 const char *consistentOperatorName(ConsistentOperator o);
 const char *consistentWeightName(ConsistentWeight w);
+const char *wallVelocityName(WallVelocity w);
 const char *collisionModeName(CollisionMode m);
 const char *motionName(MotionKind m);
 const char *bodyShapeName(BodyShape b);

@@ -46,7 +46,7 @@ void projectionWeights(const ParticleStore &s, const NeighbourList &nb, const La
                        ConsistentWeight weight, ProjectionWeights &w,
                        const std::vector<PetscInt> *global_row = nullptr);
 
-// The velocity a wall particle shows the divergence with -consistent_wall_slip: its own
+// The velocity a wall particle shows the divergence with -consistent_wall_velocity slip: its own
 // normal velocity (the wall stops the water going through it) and, along the wall, the
 // (1 - r/re)^2-weighted mean of its fluid neighbours' velocity within re (the water slides
 // along a wall without friction; Adami, Hu & Adams 2012 take an SPH wall particle's fluid
@@ -56,10 +56,13 @@ void projectionWeights(const ParticleStore &s, const NeighbourList &nb, const La
 void wallSlipVelocity(const ParticleStore &s, const NeighbourList &nb, double re, std::vector<double> &wu,
                       std::vector<double> &wv);
 
-// D u over the owned particles (0 for non-fluid ones), from the current s.u, s.v, or with
-// wu, wv (owned and ghosts) the velocities of the wall neighbours (wallSlipVelocity).
+// D u over the owned particles (0 for non-fluid ones), from the current s.u, s.v. Walls:
+// Rigid, a wall neighbour with its own velocity; Slip, with wu, wv (owned and ghosts, from
+// wallSlipVelocity); Normal, each fluid-wall pair's relative velocity along the wall
+// particle's normal only, so a wall is seen as impermeable and frictionless pair by pair.
 void projectionDivergence(const ParticleStore &s, const ProjectionWeights &w, std::vector<double> &out,
-                          const std::vector<double> *wu = nullptr, const std::vector<double> *wv = nullptr);
+                          WallVelocity walls = WallVelocity::Rigid, const std::vector<double> *wu = nullptr,
+                          const std::vector<double> *wv = nullptr);
 // G phi over the owned particles (0 for non-fluid ones), from phi on owned and ghosts.
 void projectionGradient(const ParticleStore &s, const ProjectionWeights &w, const std::vector<double> &phi,
                         std::vector<double> &gx, std::vector<double> &gy);
