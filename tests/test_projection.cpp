@@ -24,6 +24,25 @@ ParticleStore jittered(double jitter) {
   }
   return s;
 }
+// Rows 0 and 1 of the lattice become a flat wall (row 1 the wall particles, normal +y; row 0
+// dummies) moving with (0, wall_v); the water above, jittered by 0.25 dp, moves with
+// (water_u, water_v).
+ParticleStore waterOverWall(double wall_v, double water_u, double water_v) {
+  auto s = jittered(0.0);
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const int row = static_cast<int>(s.y[i] / dp);
+    if (row <= 1) {
+      s.kind[i] = static_cast<int>(row == 1 ? Kind::Wall : Kind::Dummy);
+      s.nx[i] = 0, s.ny[i] = 1;
+      s.u[i] = 0, s.v[i] = wall_v;
+    } else {
+      s.x[i] += 0.25 * dp * std::sin(12.9898 * i);
+      s.y[i] += 0.25 * dp * std::cos(78.233 * i);
+      s.u[i] = water_u, s.v[i] = water_v;
+    }
+  }
+  return s;
+}
 bool interior(const ParticleStore &s, std::size_t i, double margin) {
   const double L = N * dp;
   return s.x[i] > margin && s.x[i] < L - margin && s.y[i] > margin && s.y[i] < L - margin;
@@ -181,23 +200,10 @@ TEST_CASE("exact projection: after the solve and the correction D u = 0 at every
 }
 
 TEST_CASE("wall slip: a uniform stream sliding along a moving wall has D u = 0 with the slip velocity", "[projection]") {
-  // Rows 0 and 1 become a flat wall (row 1 the wall particles, normal +y; row 0 dummies)
-  // moving with (0, W); the water above, jittered, streams with (U, W): it slides along the
+  // A flat wall moving with (0, W); the water above streams with (U, W): it slides along the
   // wall and does not go through it, so its divergence is zero.
   const double U = 0.7, W = -1.3;
-  auto s = jittered(0.0);
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    const int row = static_cast<int>(s.y[i] / dp);
-    if (row <= 1) {
-      s.kind[i] = static_cast<int>(row == 1 ? Kind::Wall : Kind::Dummy);
-      s.nx[i] = 0, s.ny[i] = 1;
-      s.u[i] = 0, s.v[i] = W;
-    } else {
-      s.x[i] += 0.25 * dp * std::sin(12.9898 * i);
-      s.y[i] += 0.25 * dp * std::cos(78.233 * i);
-      s.u[i] = U, s.v[i] = W;
-    }
-  }
+  auto s = waterOverWall(W, U, W);
   const auto rest = testutil::detectAtRest(s, dp);
   ProjectionWeights w;
   projectionWeights(s, rest.nb, rest.c, ConsistentWeight::Quadratic, w);
@@ -231,19 +237,7 @@ TEST_CASE("wall velocity normal: water going through a wall shows the rigid wall
   // (0, W): the relative velocity is along the wall's normal, so leaving out each pair's
   // tangential part changes nothing, and D u sees the water going through the wall.
   const double W = -1.3, W2 = 0.4;
-  auto s = jittered(0.0);
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    const int row = static_cast<int>(s.y[i] / dp);
-    if (row <= 1) {
-      s.kind[i] = static_cast<int>(row == 1 ? Kind::Wall : Kind::Dummy);
-      s.nx[i] = 0, s.ny[i] = 1;
-      s.u[i] = 0, s.v[i] = W;
-    } else {
-      s.x[i] += 0.25 * dp * std::sin(12.9898 * i);
-      s.y[i] += 0.25 * dp * std::cos(78.233 * i);
-      s.u[i] = 0, s.v[i] = W2;
-    }
-  }
+  auto s = waterOverWall(W, 0, W2);
   const auto rest = testutil::detectAtRest(s, dp);
   ProjectionWeights w;
   projectionWeights(s, rest.nb, rest.c, ConsistentWeight::Quadratic, w);

@@ -236,7 +236,8 @@ def block_similarity(R):
             k = math.pi / (2 * math.tan(math.radians(b)))
             for dp in dps:
                 s = R.wedge(b, 0.0, dp, sch)
-                rows = list(csv.DictReader(open(os.path.join(s["dir"], "force.csv"))))
+                with open(os.path.join(s["dir"], "force.csv")) as f:
+                    rows = list(csv.DictReader(f))
                 end = s["window"][1]
                 x = [(k * float(r["t"]) / dp, float(r["C"])) for r in rows if float(r["t"]) <= end]
                 cells = []
