@@ -185,6 +185,8 @@ mpswedge_bad_input(dp_nan "-dp nan: must be a finite number" -case wedge45 -dp n
 mpswedge_bad_input(rho_minus_inf "-rho -Inf: must be a finite number" -case wedge45 -rho -Inf)
 # A logical option's bad value names the option (PETSc's own message names neither it nor the case file).
 mpswedge_bad_input(logical_not_logical "-consistent_surface_blend maybe: not a logical value; allowed: true, false, yes, no, on, off, 1, 0" -case wedge45 -consistent_surface_blend maybe)
+# An enumerated option's bad value: PETSc names the option and the allowed values.
+mpswedge_bad_input(wall_velocity_unknown "Unknown option bogus for -consistent_wall_velocity. Available options: rigid slip normal" -case wedge45 -consistent_wall_velocity bogus)
 mpswedge_bad_input(case_directory "-case .*cases: a directory, not a case file; allowed: .*immersed60" -case ${CMAKE_SOURCE_DIR}/cases)
 mpswedge_bad_input(unknown_case_lists_all "-case nosuch: no such case file; allowed: a file path or one of: cylinder, dambreak, hydrostatic, immersed60, wedge30, wedge30_heel10, wedge30b, wedge45, wedge60, zhao1996" -case nosuch)
 # The body's motion: a negative mass, a table whose t does not increase, free fall without a mass.
