@@ -86,13 +86,15 @@ auto bodyAttributes(State &st) {
 
 // When a parameter joined the snapshot's attributes, which says what a file without it ran
 // with: kFirst, required (its absence stops the restart); kLater, today's default; kWasOff,
-// 0 (it was off then, whatever the default is now).
+// 0 (it was off then, whatever the default is now). A named one whose default has changed
+// since says what it was then.
 enum Since { kFirst, kLater, kWasOff };
 template <class T>
 struct RunParam {
   const char *name;
   T value;
   Since since;
+  const char *was = nullptr;  // named, kLater: a file without it ran this
 };
 
 // Every parameter that defines the run, as attributes of the file's root group.
@@ -129,11 +131,11 @@ std::vector<RunParam<std::string>> namedParams(const Params &p) {
           {"pressure_gradient", gradientName(p.pressure_gradient), kFirst},
           {"ppe_divergence", divergenceName(p.ppe_divergence), kFirst},
           {"shift_scale", shiftScaleName(p.shift_scale), kFirst},
-          {"scheme", schemeName(p.scheme), kLater},  // a file without it ran the paper's
+          {"scheme", schemeName(p.scheme), kLater, "paper"},
           {"consistent_operator", consistentOperatorName(p.consistent_operator), kLater},
           {"consistent_weight", consistentWeightName(p.consistent_weight), kLater},
           {"consistent_collisions", collisionModeName(p.consistent_collisions), kLater},
-          {"consistent_wall_velocity", wallVelocityName(p.consistent_wall_velocity), kLater},
+          {"consistent_wall_velocity", wallVelocityName(p.consistent_wall_velocity), kLater, "rigid"},
           {"motion", motionName(p.motion), kLater},
           {"body", bodyShapeName(p.body), kLater},
           {"body_points", p.body_points, kLater},
@@ -295,9 +297,13 @@ PetscErrorCode readSnapshot(MPI_Comm comm, const std::string &option, const std:
   }
   for (const auto &q : namedParams(Params{})) {
     std::string v;
-    attrs = attrs && (readAttr(file, q.name, v) || (q.since != kFirst && (v = q.value, true)));
+    attrs = attrs && (readAttr(file, q.name, v) || (q.since != kFirst && (v = q.was ? q.was : q.value, true)));
     info.names.emplace_back(q.name, v);
   }
+  for (auto &kv : info.names)  // a file from before -consistent_wall_velocity ran slip walls if it says so
+    if (kv.first == "consistent_wall_velocity" && H5Aexists(file, kv.first.c_str()) <= 0)
+      for (const auto &num : info.numbers)
+        if (num.first == "consistent_wall_slip" && num.second == 1) kv.second = "slip";
   PetscCheck(attrs, comm, PETSC_ERR_FILE_UNEXPECTED, "%s %s: an option attribute is missing", opt, file_name);
 
   IdBlocks b;

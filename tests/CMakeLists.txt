@@ -41,35 +41,29 @@ foreach(n 1 2 3)
 endforeach()
 
 # One answer at any rank count: wedge45 at dp 0.02 for 100 steps on 1, 2 and 3 ranks, with a
-# tight solver tolerance, gives the same force history within 1e-6 relative.
-add_test(NAME force_history_1_2_3_ranks
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/compare_ranks.sh 1e-6 ${CMAKE_CURRENT_BINARY_DIR}/compare_ranks
-                 ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:mpswedge>
-                 -case wedge45 -dp 0.02 -dt 0.0008 -t_end 0.08 -ppe_ksp_rtol 1e-12)
-set_tests_properties(force_history_1_2_3_ranks PROPERTIES ENVIRONMENT "${MPIEXEC_ENV}" PROCESSORS 2 TIMEOUT 600)
+# tight solver tolerance, gives the same force history within 1e-6 relative: with the default
+# scheme (its operators are summed in an order set by positions and ids alone, its collisions
+# move positions, the wall normals of D come to the ghosts with the other fields), with its
+# rigid walls, and with the paper's scheme.
+function(mpswedge_compare_ranks name)
+  add_test(NAME force_history_1_2_3_ranks${name}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/compare_ranks.sh 1e-6 ${CMAKE_CURRENT_BINARY_DIR}/compare_ranks${name}
+                   ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:mpswedge>
+                   -case wedge45 -dp 0.02 -dt 0.0008 -t_end 0.08 -ppe_ksp_rtol 1e-12 ${ARGN})
+  set_tests_properties(force_history_1_2_3_ranks${name} PROPERTIES ENVIRONMENT "${MPIEXEC_ENV}" PROCESSORS 2 TIMEOUT 600)
+endfunction()
+mpswedge_compare_ranks("")
+mpswedge_compare_ranks(_rigid_walls -consistent_wall_velocity rigid)
+mpswedge_compare_ranks(_paper -scheme paper)
 
-# The same with the consistent scheme (its operators too are summed in an order set by
-# positions and ids alone; its collisions move positions).
-add_test(NAME force_history_1_2_3_ranks_consistent
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/compare_ranks.sh 1e-6 ${CMAKE_CURRENT_BINARY_DIR}/compare_ranks_consistent
-                 ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:mpswedge>
-                 -case wedge45 -scheme consistent -dp 0.02 -dt 0.0008 -t_end 0.08 -ppe_ksp_rtol 1e-12)
-set_tests_properties(force_history_1_2_3_ranks_consistent PROPERTIES ENVIRONMENT "${MPIEXEC_ENV}" PROCESSORS 2 TIMEOUT 600)
-# And with the walls seen by their normal only in D (their normals come to the ghosts with
-# the other fields).
-add_test(NAME force_history_1_2_3_ranks_wall_normal
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/compare_ranks.sh 1e-6 ${CMAKE_CURRENT_BINARY_DIR}/compare_ranks_wall_normal
-                 ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:mpswedge>
-                 -case wedge45 -scheme consistent -consistent_wall_velocity normal -dp 0.02 -dt 0.0008 -t_end 0.08 -ppe_ksp_rtol 1e-12)
-set_tests_properties(force_history_1_2_3_ranks_wall_normal PROPERTIES ENVIRONMENT "${MPIEXEC_ENV}" PROCESSORS 2 TIMEOUT 600)
-
-# Reusing the preconditioner over steps changes the iterations, not the answer: wedge45 at
+# Reusing the preconditioner over steps (the paper scheme's matrix keeps its pattern; the
+# consistent scheme's is made anew each step) changes the iterations, not the answer: wedge45 at
 # dp 0.02 on 2 ranks (with migrations, which force early set-ups) with a set-up every step
 # and every 4 steps, the same force history within 1e-6 relative.
 add_test(NAME force_history_pc_lag
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/compare_options.sh 1e-6 ${CMAKE_CURRENT_BINARY_DIR}/compare_pc_lag
                  ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:mpswedge> 2 "-ppe_pc_lag 1" "-ppe_pc_lag 4"
-                 -case wedge45 -dp 0.02 -dt 0.0008 -t_end 0.08 -ppe_ksp_rtol 1e-12)
+                 -case wedge45 -scheme paper -dp 0.02 -dt 0.0008 -t_end 0.08 -ppe_ksp_rtol 1e-12)
 set_tests_properties(force_history_pc_lag PROPERTIES ENVIRONMENT "${MPIEXEC_ENV}" PROCESSORS 2 TIMEOUT 600)
 
 # -ppe_ksp_view prints the solver after every solve (the KSP is reset each step, which drops
@@ -148,7 +142,7 @@ mpswedge_bad_input(shift_too_strong_fixed "-shift_coefficient 2\\.?: must be in 
 mpswedge_bad_input(shift_cap_zero "-shift_max 0\\.?: must be in \\(0, 0\\.5\\]" -case wedge45 -shift_max 0)
 mpswedge_bad_input(wedge_depth_range "-wedge_depth 0.3: allowed \\[0.04, 0.16\\] m" -case immersed60 -dp 0.02 -wedge_depth 0.3)
 mpswedge_bad_input(wedge_depth_not_immersed "-wedge_depth 0.05: only for -scene immersed" -case wedge45 -wedge_depth 0.05)
-mpswedge_bad_input(pc_lag_zero "-ppe_pc_lag 0: must be >= 1" -case wedge45 -ppe_pc_lag 0)
+mpswedge_bad_input(pc_lag_zero "-ppe_pc_lag 0: must be >= 1" -case wedge45 -scheme paper -ppe_pc_lag 0)
 mpswedge_bad_input(gamma_dt_negative "-ppe_gamma_dt -1\\.?: must be >= 0" -case wedge45 -ppe_gamma_dt -1)
 mpswedge_bad_input(relaxation_below_dt "-consistent_relaxation_time 0.0001: must be 0 \\(one step\\) or >= dt = 0.0002 s" -case wedge45 -scheme consistent -consistent_relaxation_time 0.0001)
 mpswedge_bad_input(relaxation_with_gamma_dt "-ppe_gamma_dt 0.0004 with -consistent_relaxation_time 0.0004: give one" -case wedge45 -scheme consistent -consistent_relaxation_time 0.0004 -ppe_gamma_dt 0.0004)
@@ -201,7 +195,7 @@ mpswedge_bad_input(cylinder_radius "-radius 0\\.?: must be > 0 \\(m\\) with -bod
 mpswedge_bad_input(consistent_stabilisation_zero "-consistent_stabilisation 0\\.?: must be in \\(0, 100\\]" -case wedge45 -scheme consistent -consistent_operator product -consistent_stabilisation 0)
 mpswedge_bad_input(consistent_pc_lag "-ppe_pc_lag 2 with -scheme consistent: allowed only 1" -case wedge45 -scheme consistent -ppe_pc_lag 2)
 mpswedge_bad_input(consistent_scheme_name "scheme" -case wedge45 -scheme exact)
-mpswedge_bad_input(pc_lag_preonly "-ppe_pc_lag 2 with -ppe_ksp_type preonly" -case wedge45 -ppe_pc_lag 2 -ppe_ksp_type preonly)
+mpswedge_bad_input(pc_lag_preonly "-ppe_pc_lag 2 with -ppe_ksp_type preonly" -case wedge45 -scheme paper -ppe_pc_lag 2 -ppe_ksp_type preonly)
 
 # Snapshots, restart and the post-processor, on one 2-rank run (the fixture).
 set(SNAP_DIR ${CMAKE_CURRENT_BINARY_DIR}/snapshot_checks)

@@ -11,6 +11,7 @@ using namespace mpswedge;
 
 TEST_CASE("collisions with the wedge: its force is the fluid's momentum change per step", "[balance]") {
   Params p;
+  p.scheme = Scheme::Paper;  // its collisions kick velocities (the consistent scheme's move positions)
   p.dp = 0.01;
   p.dt = 0.0004;
   p.rho = 1000;

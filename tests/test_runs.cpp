@@ -12,8 +12,8 @@ using namespace mpswedge;
 
 TEST_CASE("hydrostatic tank: bottom pressure settles to rho g d", "[hydrostatic]") {
   testutil::setOptions(
-      "-case hydrostatic -tank_length 0.5 -tank_height 0.6 -water_depth 0.5 -dp 0.02 -dt 0.001 -t_end 1.5 "
-      "-output_dir test_out/hydrostatic -progress_interval 500");
+      "-case hydrostatic -scheme paper -tank_length 0.5 -tank_height 0.6 -water_depth 0.5 -dp 0.02 -dt 0.001 "
+      "-t_end 1.5 -output_dir test_out/hydrostatic -progress_interval 500");
   Simulation sim(PETSC_COMM_WORLD);
   REQUIRE(sim.run() == 0);
   const auto &p = sim.params();
@@ -59,7 +59,7 @@ TEST_CASE("wedge at rest in still water: the force integral gives Archimedes' fo
   for (const std::string deadrise : {"30", "45"}) {
     const std::string opts = "-deadrise " + deadrise + (deadrise == "30" ? " -wedge_depth 0.1" : " -wedge_depth 0.14");
     INFO(opts);
-    testutil::setOptions("-case immersed60 -dp 0.02 -t_end 0.5 -output_dir test_out/immersed" + deadrise +
+    testutil::setOptions("-case immersed60 -scheme paper -dp 0.02 -t_end 0.5 -output_dir test_out/immersed" + deadrise +
                          " -progress_interval 1000 " + opts);  // a folder per run
     Simulation sim(PETSC_COMM_WORLD);
     REQUIRE(sim.run() == 0);
@@ -75,7 +75,7 @@ TEST_CASE("wedge45 at dp 0.01: slamming coefficient against the paper", "[wedge4
   // At dp 0.02 the window [0.2, 0.9] t_sep holds only 1-6 particle spacings
   // of penetration and the coefficient is noise-dominated (docs/validation.md), so the test
   // runs at dp 0.01 with dt scaled from the paper's 0.0002 s at 0.005 m (same Courant number).
-  testutil::setOptions("-case wedge45 -dp 0.01 -dt 0.0004 -output_dir test_out/wedge45 -progress_interval 100");
+  testutil::setOptions("-case wedge45 -scheme paper -dp 0.01 -dt 0.0004 -output_dir test_out/wedge45 -progress_interval 100");
   Simulation sim(PETSC_COMM_WORLD);
   REQUIRE(sim.run() == 0);
   const auto &f = sim.summary().fit;
@@ -99,11 +99,12 @@ TEST_CASE("wedge45 at dp 0.01: slamming coefficient against the paper", "[wedge4
 }
 
 TEST_CASE("wedge45 at dp 0.01 with the consistent scheme, gravity off: a smooth force near the exact value", "[consistent]") {
-  // docs/validation.md, "The two schemes": this run gives raw 3.408 (exact similarity
-  // 3.447) with a noise standard error of 3.8% and an oscillation of 0.19, where the paper's
-  // scheme gives 0.77. The bounds: the oscillation below 0.35 (halfway to the paper scheme's,
-  // so a lost ingredient fails it: without the surface blend it is 0.33, with the MPS weight
-  // 0.48, with velocity collisions 0.68), the coefficient within 8% (two standard errors).
+  // docs/validation.md, "The two schemes": this run (1 rank, walls seen by their normal in
+  // D, the default) gives raw 3.472 (exact similarity 3.447) with a noise standard error of
+  // 1.6% and an oscillation of 0.143, where the paper's scheme gives 0.77 and rigid walls
+  // 0.19. The bounds: the oscillation below 0.35 (halfway to the paper scheme's, so a lost
+  // ingredient fails it: with rigid walls and without the surface blend it was 0.33, with the
+  // MPS weight 0.48, with velocity collisions 0.68), the coefficient within 8%.
   testutil::setOptions("-case wedge45 -scheme consistent -dp 0.01 -dt 0.0004 -gravity 0 -t_end auto "
                        "-output_dir test_out/consistent -progress_interval 1000");
   Simulation sim(PETSC_COMM_WORLD);
@@ -113,8 +114,8 @@ TEST_CASE("wedge45 at dp 0.01 with the consistent scheme, gravity off: a smooth 
   CHECK(f.oscillation < 0.35);
   CHECK(f.raw == Approx(reference::exactSimilarity(45)).epsilon(0.08));
   // Self-similar: each fifth of the window within 20% of the exact value. A fifth holds a
-  // fifth of the samples, so its noise is about sqrt(5) times the whole window's, 8.5% here;
-  // the largest departure measured on 2 ranks is 11%. A force that drifts over the window
+  // fifth of the samples, so its noise is about sqrt(5) times the whole window's; the largest
+  // departure measured is 6.0% here (11% on 2 ranks with rigid walls). A force that drifts over the window
   // (a pressure that builds up, a lost wetted length) fails it.
   for (double part : f.parts) CHECK(part == Approx(reference::exactSimilarity(45)).epsilon(0.20));
   PetscOptionsClear(NULL);
@@ -123,11 +124,11 @@ TEST_CASE("wedge45 at dp 0.01 with the consistent scheme, gravity off: a smooth 
 TEST_CASE("consistent scheme with a relaxation time: refining dt alone keeps the force history", "[consistent]") {
   // wedge45 at dp 0.02, gravity off, -consistent_relaxation_time 0.0008: at dt 0.0008 (one
   // step, the scheme without it) and at dt 0.0004 the means over the fifths of the window
-  // measured on 2 ranks are 4.121 2.584 3.286 3.875 3.499 and 4.123 2.610 3.220 3.894 3.557,
-  // the largest difference 2.0%; without the relaxation time dt 0.0004 gives 4.545 2.307
-  // 3.345 3.865 3.332, 10.3% and 10.7% off in the first two fifths. The bound, 5%, lies
-  // between the two: a source that re-projects every step the divergence the last correction
-  // left fails it.
+  // measured on 2 ranks are 4.018 3.380 3.248 3.651 3.561 and 4.038 3.430 3.180 3.587 3.583,
+  // the largest difference 2.1%; without the relaxation time dt 0.0004 gives 4.426 3.495
+  // 3.181 3.821 3.383, 10.1% off in the first fifth (with rigid walls 10.3% and 10.7% in the
+  // first two). The bound, 5%, lies between the two: a source that re-projects every step
+  // the divergence the last correction left fails it.
   std::array<double, ForceFit::kParts> parts[2];
   for (int k = 0; k < 2; ++k) {
     testutil::setOptions(std::string("-case wedge45 -scheme consistent -dp 0.02 -gravity 0 -t_end auto "
@@ -155,7 +156,7 @@ TEST_CASE("pressure gauges on a wedge at rest read the hydrostatic pressure", "[
   std::ofstream("test_out/probes_immersed.txt") << "# x y length\n"
                                                  << x_keel + 0.04 / tb << " " << y_keel + 0.04 << " 0.04\n"
                                                  << x_keel - 0.04 / tb << " " << y_keel + 0.04 << " 0.04\n";
-  testutil::setOptions("-case immersed60 -dp 0.02 -t_end 0.5 -wedge_depth 0.1 -output_dir test_out/probes "
+  testutil::setOptions("-case immersed60 -scheme paper -dp 0.02 -t_end 0.5 -wedge_depth 0.1 -output_dir test_out/probes "
                        "-probes test_out/probes_immersed.txt -progress_interval 1000");
   Simulation sim(PETSC_COMM_WORLD);
   REQUIRE(sim.run() == 0);

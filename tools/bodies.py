@@ -171,7 +171,7 @@ def main():
     ap.add_argument("what", choices=["zhao", "cylinder", "heel"])
     ap.add_argument("--dp", type=float, default=0.005)
     ap.add_argument("--ranks", type=int, default=2)
-    ap.add_argument("--scheme", default="paper")
+    ap.add_argument("--scheme", default="consistent")
     ap.add_argument("--options", default="", help="more mpswedge options for every run (e.g. '-consistent_wall_velocity normal'); name --out after them")
     ap.add_argument("--gravity-off", action="store_true", help="cylinder: the slamming part alone")
     ap.add_argument("--out", default="out/bodies")

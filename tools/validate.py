@@ -31,7 +31,7 @@ import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "tools"))
-from mpslog import EXACT, PAPER_MPS, mpirun, paper_dt, run_or_exit, stage_times  # noqa: E402
+from mpslog import ENV, EXACT, PAPER_MPS, mpirun, paper_dt, run_or_exit, stage_times  # noqa: E402
 
 PY = "/usr/bin/python3"
 SCHEMES = ["paper", "consistent"]
@@ -55,10 +55,20 @@ def code_stamp(exe):
     return h.hexdigest()[:16]
 
 
+def default_scheme(exe):
+    """The binary's own default -scheme, as its -help prints it (`-scheme <now S : ...>`)."""
+    r = subprocess.run([exe, "-help"], capture_output=True, text=True, env=ENV)
+    m = re.search(r"^\s*-scheme <now (\w+)", r.stdout + r.stderr, re.M)
+    if not m:
+        sys.exit(f"{exe} -help does not show -scheme's default")
+    return m.group(1)
+
+
 class Runner:
     def __init__(self, args):
         self.args, self.exe, self.ranks = args, os.path.abspath(args.exe), 2
         self.stamp = code_stamp(self.exe)
+        self.default_scheme = default_scheme(self.exe)
         self.out, self.t0 = os.path.abspath(args.out), time.time()
 
     def folder(self, name):
@@ -320,20 +330,24 @@ def block_pressure_profile(R):
 
 
 def block_hydrostatic(R):
-    lines = ["| dp | particles | steps | bottom pressure (Pa) | rho g d (Pa) | error |", "|---|---|---|---|---|---|"]
+    lines = ["| scheme | dp | particles | steps | bottom pressure (Pa) | rho g d (Pa) | error |",
+             "|---|---|---|---|---|---|---|"]
     cmd = ""
-    for dp in (0.02, 0.01):
-        s = R.mpswedge(f"hydrostatic-dp{dp:g}-t1", ["-case", "hydrostatic", "-dp", f"{dp:g}", "-t_end", "1",
-                                                     "-output_interval", "0"])
-        cmd = cmd or s["command"]
-        p, h = s["bottom_pressure"], s["bottom_pressure_hydrostatic"]
-        lines.append(f"| {dp:g} | {s['particles']} | {s['steps']} | {p:.1f} | {h:.1f} | {pct(p / h - 1)} |")
-    return f"Still water 1 m deep, 1 s: `{cmd}` (and dp 0.01).\n\n" + "\n".join(lines)
+    for sch in SCHEMES:
+        for dp in (0.02, 0.01):
+            s = R.mpswedge(f"hydrostatic-dp{dp:g}-t1-{sch}", ["-case", "hydrostatic", "-scheme", sch, "-dp", f"{dp:g}",
+                                                               "-t_end", "1", "-output_interval", "0"])
+            cmd = cmd or s["command"]
+            p, h = s["bottom_pressure"], s["bottom_pressure_hydrostatic"]
+            lines.append(f"| {sch} | {dp:g} | {s['particles']} | {s['steps']} | {p:.1f} | {h:.1f} | {pct(p / h - 1)} |")
+    return f"Still water 1 m deep, 1 s: `{cmd}` (and dp 0.01, and each scheme).\n\n" + "\n".join(lines)
 
 
 def block_immersed(R):
-    text, _ = R.tool("immersed", "immersed.py", ["--dp", "0.02", "0.01", "--t-end", "1"])
-    return "`/usr/bin/python3 tools/immersed.py --dp 0.02 0.01 --t-end 1` (2 ranks):\n\n" + text.strip()
+    argv = ["--dp", "0.02", "0.01", "--t-end", "1"] + [a for sch in SCHEMES for a in ("--variant", f"-scheme {sch}")]
+    text, _ = R.tool("immersed", "immersed.py", argv)
+    return (f"`/usr/bin/python3 tools/immersed.py {' '.join(argv[:5])} --variant \"-scheme paper\" --variant "
+            "\"-scheme consistent\"` (2 ranks):\n\n" + text.strip())
 
 
 def block_dambreak(R):
@@ -443,7 +457,7 @@ def block_results(R):
         osc = [run[b, g, sch]["force_oscillation"] for b in DEADRISES for g in (9.81, 0.0)]
         se = [se_pct(run[b, g, sch]) for b in DEADRISES for g in (9.81, 0.0)]
         energy = [run[b, 0.0, sch]["energy_ratio"] for b in DEADRISES]
-        lines.append(f"- **`-scheme {sch}`**{' (default)' if sch == 'paper' else ''}: with gravity against the paper's "
+        lines.append(f"- **`-scheme {sch}`**{' (default)' if sch == R.default_scheme else ''}: with gravity against the paper's "
                      f"Table 1, {vs(9.81, sch)}; without, against the exact similarity solution, {vs(0.0, sch)}. "
                      f"Oscillation {span(osc)}, noise standard error {span(se, '{:.1f}')}%, energy ratio "
                      f"{span(energy)} (gravity off).")

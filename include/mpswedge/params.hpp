@@ -89,15 +89,17 @@ struct Params {
   Placement placement = Placement::Conforming;
 
   // Pressure Poisson equation and stabilisation.
-  Scheme scheme = Scheme::Paper;
+  // The default since it gives the smoother and dt-independent force (docs/method.md, "The
+  // default scheme"); -scheme paper is the paper's, bit for bit.
+  Scheme scheme = Scheme::Consistent;
   ConsistentOperator consistent_operator = ConsistentOperator::Laplacian;
   ConsistentWeight consistent_weight = ConsistentWeight::Quadratic;
   // Product: weight of the compact Laplacian added to D G, which has no hold on the pressure
   // modes the gradient cannot see (checkerboards).
   double consistent_stabilisation = 1;
   // How walls enter D (WallVelocity): with Slip and Normal the water sliding along a wall is
-  // no divergence.
-  WallVelocity consistent_wall_velocity = WallVelocity::Rigid;
+  // no divergence. Normal by default: of the three it alone stays smooth at every dt.
+  WallVelocity consistent_wall_velocity = WallVelocity::Normal;
   PetscBool consistent_surface_blend = PETSC_TRUE;  // rows (fluid, wall) blend into P = 0 for n/n0 in [beta_low, beta)
   CollisionMode consistent_collisions = CollisionMode::Position;
   CollisionMode collisionMode() const { return scheme == Scheme::Paper ? CollisionMode::Velocity : consistent_collisions; }
