@@ -23,7 +23,7 @@ def census(args, n):
     if args.reuse and os.path.exists(os.path.join(out, "summary.json")):
         return json.load(open(os.path.join(out, "summary.json")))
     cmd = mpirun(n, oversubscribe=True) + ["--mca", "mpi_yield_when_idle", "1",
-           args.exe, "-case", args.case, "-dp", str(args.dp),
+           args.exe, "-case", args.case, "-dp", str(args.dp)] + (["-scheme", args.scheme] if args.scheme else []) + [
            "-t_end", repr(args.steps * args.dt), "-dt", repr(args.dt), "-output_dir", out,
            "-progress_interval", "100000", "-output_interval", "0"]
     run_or_exit(cmd)
@@ -33,6 +33,7 @@ def census(args, n):
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--case", default="wedge30")
+    ap.add_argument("--scheme", choices=["paper", "consistent"], default=None, help="-scheme of the runs (default: the binary's)")
     ap.add_argument("--dp", type=float, default=0.005)
     ap.add_argument("--dt", type=float, default=0.0002)
     ap.add_argument("--steps", type=int, default=20)

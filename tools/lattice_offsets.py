@@ -68,9 +68,16 @@ def check_offsets(offsets):
         sys.exit("--offsets: each in [0, 0.5] (units of dp; s and 1 - s are mirror images)")
 
 
+def scheme_options(args):
+    """-scheme of the runs and its run-key suffix; none given: the binary's default."""
+    scheme = getattr(args, "scheme", None)
+    return (["-scheme", scheme], f"-{scheme}") if scheme else ([], "")
+
+
 def one(args, b, g, dp, off):
     topts, tag = tank_options(args)
-    key = run_key(b, g, dp, off, tag)
+    sopts, stag = scheme_options(args)
+    key = run_key(b, g, dp, off, tag + stag)
     out = os.path.join(args.out, "runs", key)
     summ = os.path.join(out, "summary.json")
     if not os.path.exists(summ):
@@ -78,7 +85,7 @@ def one(args, b, g, dp, off):
         dt = paper_dt(dp)
         cmd = mpirun(args.ranks) + [args.exe, "-case", f"wedge{b}", "-dp", repr(dp), "-dt", repr(dt), "-gravity", repr(g),
                                     "-wedge_x", repr(keel_centre(args) + off * dp), "-t_end", "auto", "-output_interval", "0",
-                                    "-output_dir", out, "-progress_interval", "100000"] + topts
+                                    "-output_dir", out, "-progress_interval", "100000"] + topts + sopts
         run_or_exit(cmd)
         print(f"{key}: done", flush=True)
     s = json.load(open(summ))
@@ -96,6 +103,7 @@ def main():
     ap.add_argument("--tank-length", type=float, default=None, help="tank length (m); default the cases' 3 m")
     ap.add_argument("--water-depth", type=float, default=None,
                     help="water depth (m), the tank 0.5 m higher; default the cases' 1 m")
+    ap.add_argument("--scheme", choices=["paper", "consistent"], default=None, help="-scheme of every run (default: the binary's)")
     ap.add_argument("--ranks", type=int, default=2)
     ap.add_argument("--exe", default=os.path.join(ROOT, "build", "mpswedge"))
     ap.add_argument("--out", default=os.path.join(ROOT, "out", "lattice-offsets"))

@@ -32,12 +32,13 @@ import lattice_offsets  # noqa: E402
 
 def run(args, out, length, depth, b, g, dp, off):
     """(raw coefficient, oscillation) of one run; length/depth None: the cases' tank."""
-    ns = SimpleNamespace(exe=args.exe, ranks=args.ranks, out=out, tank_length=length, water_depth=depth, centre=None)
+    ns = SimpleNamespace(exe=args.exe, ranks=args.ranks, out=out, tank_length=length, water_depth=depth, centre=None,
+                         scheme=args.scheme)
     return lattice_offsets.one(ns, b, g, dp, off)
 
 
 def base_run(args, b, g, dp, off):
-    key = lattice_offsets.run_key(b, g, dp, off)
+    key = lattice_offsets.run_key(b, g, dp, off, lattice_offsets.scheme_options(args)[1])
     for d in args.base:
         if os.path.exists(os.path.join(d, "runs", key, "summary.json")):
             return run(args, d, None, None, b, g, dp, off)
@@ -52,6 +53,7 @@ def main():
     ap.add_argument("--gravity", type=float, nargs="+", default=[0.0])
     ap.add_argument("--offsets", type=float, nargs="+", default=[0.0, 0.25, 0.5])
     ap.add_argument("--base", nargs="*", default=[], help="directories with the cases' tank's runs to reuse")
+    ap.add_argument("--scheme", choices=["paper", "consistent"], default=None, help="-scheme of every run (default: the binary's)")
     ap.add_argument("--ranks", type=int, default=2)
     ap.add_argument("--exe", default=os.path.join(ROOT, "build", "mpswedge"))
     ap.add_argument("--out", default=os.path.join(ROOT, "out", "tank-size"))
