@@ -461,7 +461,7 @@ def block_results(R):
                      f"Table 1, {vs(9.81, sch)}; without, against the exact similarity solution, {vs(0.0, sch)}. "
                      f"Oscillation {span(osc)}, noise standard error {span(se, '{:.1f}')}%, energy ratio "
                      f"{span(energy)} (gravity off).")
-    w = run[30, 9.81, "paper"]
+    w = run[30, 9.81, R.default_scheme]
     lines.append(f"- **Cost:** wedge30 with gravity ({w['particles'] // 1000}k particles, {w['steps']} steps) in "
                  f"{w['wall_seconds']:.0f} s on 2 ranks (`{w['command']}`).")
     return ("The wedges at dp 0.005 on 2 ranks (docs/validation.md: the tables, the dp 0.02 and 0.01 runs, the "
