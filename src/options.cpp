@@ -244,7 +244,7 @@ bool parseNumber(const char *text, double &v) {
 }  // namespace
 
 PetscErrorCode processOptions(MPI_Comm comm, Params &p) {
-  PetscBool help = PETSC_FALSE;
+  PetscBool help = PETSC_FALSE, relaxation_given = PETSC_FALSE;
   PetscFunctionBeginUser;
   p.dt_scaled_from = {0, 0};
   g_case_step = CaseStep{};
@@ -323,7 +323,7 @@ PetscErrorCode processOptions(MPI_Comm comm, Params &p) {
   PetscCall(PetscOptionsEnum("-consistent_operator", "-scheme consistent: PPE operator, laplacian (compact, radius re_density) or product (D G, an exact projection)", "", kConsistentOperators, c_operator, &c_operator, NULL));
   PetscCall(PetscOptionsEnum("-consistent_weight", "-scheme consistent: pair weight of the gradient and divergence, mps (W/r^2), kernel (W) or quadratic ((1 - r/re)^2)", "", kConsistentWeights, c_weight, &c_weight, NULL));
   PetscCall(PetscOptionsReal("-consistent_stabilisation", "-consistent_operator product: weight of the compact Laplacian added to D G, in (0, 100]", "", p.consistent_stabilisation, &p.consistent_stabilisation, NULL));
-  PetscCall(PetscOptionsReal("-consistent_relaxation_time", "-scheme consistent: time (s) over which the source removes the divergence the last correction left and the density deviation, >= dt; 0: one step (the divergence made in a step is always removed at once)", "", p.consistent_relaxation_time, &p.consistent_relaxation_time, NULL));
+  PetscCall(PetscOptionsReal("-consistent_relaxation_time", "-scheme consistent: time (s) over which the source removes the divergence the last correction left and the density deviation, >= dt; 0: one step (the divergence made in a step is always removed at once); not given: the case's step at this dp when -dt is below it, else one step", "", p.consistent_relaxation_time, &p.consistent_relaxation_time, &relaxation_given));
   PetscCall(PetscOptionsReal("-consistent_shift_gain", "-scheme consistent: largest gain of the shift on any lattice mode, in [0, 2) (1: none overshoots from one step to the next; 0: no limit); the velocity form's |u| dt is limited to keep it", "", p.consistent_shift_gain, &p.consistent_shift_gain, NULL));
   PetscCall(PetscOptionsEnum("-consistent_wall_velocity", "-scheme consistent: the velocity a wall neighbour shows the divergence, rigid (its own), slip (its own normal one and the mean of the water's within re along it) or normal (each pair's relative velocity along the wall's normal only)", "", kWallVelocities, c_wall, &c_wall, NULL));
   PetscCall(logical("-consistent_surface_blend", "-scheme consistent: PPE rows (fluid and wall) blend into P = 0 as n/n0 falls from surface_beta to surface_beta_low", p.consistent_surface_blend));
@@ -415,6 +415,17 @@ PetscErrorCode processOptions(MPI_Comm comm, Params &p) {
       p.dt = std::strtod(buf, nullptr);
       p.dt_scaled_from = {case_dt, case_dp};
     }
+    // Refining dt alone below the case's step at this dp: the consistent scheme's relaxation
+    // time, unless given (or -ppe_gamma_dt), is that step, so that the force history stays
+    // the one made at it (method.md, "The relaxation time"); at or above it, one step.
+    double step = 0;
+    if (!p.dt_auto && p.scheme == Scheme::Consistent && !relaxation_given && p.ppe_gamma_dt == 0 &&
+        parseNumber(cs.dp.c_str(), case_dp) && parseNumber(cs.dt.c_str(), case_dt) && case_dp > 0) {
+      char buf[32];
+      std::snprintf(buf, sizeof(buf), "%.12g", case_dt * p.dp / case_dp);
+      step = std::strtod(buf, nullptr);
+    }
+    if (step > 0 && p.dt < step * (1 - 1e-9)) p.consistent_relaxation_time = step, p.relaxation_from_case = true;
   }
 
   // Ranges: every message names the option and what is allowed.

@@ -162,6 +162,32 @@ TEST_CASE("case time step follows -dp unless -dt is given", "[scene]") {
   PetscOptionsClear(NULL);
 }
 
+// Refining dt alone below the case's step at this dp gives the consistent scheme that step
+// as its relaxation time, unless one is given (0 included) or -ppe_gamma_dt is; at or above
+// the case's step, and with the paper scheme, one step.
+TEST_CASE("relaxation time: the case's step when -dt refines it", "[scene]") {
+  struct Expect {
+    const char *opts;
+    double relaxation;
+  } cases[] = {{"-case wedge45 -dp 0.01", 0},
+               {"-case wedge45 -dp 0.01 -dt 0.0004", 0},
+               {"-case wedge45 -dp 0.01 -dt 0.0002", 0.0004},
+               {"-case wedge45 -dt 0.0001", 0.0002},
+               {"-case wedge45 -dp 0.01 -dt 0.0005", 0},
+               {"-case wedge45 -dp 0.01 -dt 0.0002 -consistent_relaxation_time 0", 0},
+               {"-case wedge45 -dp 0.01 -dt 0.0001 -consistent_relaxation_time 0.0002", 0.0002},
+               {"-case wedge45 -dp 0.01 -dt 0.0002 -ppe_gamma_dt 0.0004", 0},
+               {"-case wedge45 -scheme paper -dp 0.01 -dt 0.0002", 0}};
+  for (const auto &e : cases) {
+    INFO(e.opts);
+    testutil::setOptions(e.opts);
+    mpswedge::Params p;
+    REQUIRE(mpswedge::processOptions(PETSC_COMM_WORLD, p) == 0);
+    CHECK(p.relaxationTime() == e.relaxation);  // exactly: rounded to 12 digits, as typed
+  }
+  PetscOptionsClear(NULL);
+}
+
 TEST_CASE("immersed wedge: keel at -wedge_depth, no water within dp/2 of the outline", "[scene]") {
   Params p = wedgeParams(Placement::Conforming);
   p.scene = SceneType::Immersed;

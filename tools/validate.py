@@ -120,10 +120,11 @@ class Runner:
         d = self.made(name, "stdout.md", f"tools/{script} {' '.join(argv)}", make)
         return open(os.path.join(d, "stdout.md")).read(), d
 
-    def wedge(self, b, g, dp, scheme, dt=None, relax=0.0):
-        """relax > dt: -consistent_relaxation_time relax (at relax = dt the run is the plain one)."""
+    def wedge(self, b, g, dp, scheme, dt=None, relax=None):
+        """relax: -consistent_relaxation_time relax (0: one step); None: the binary's default
+        (the case's step at this dp when dt is below it)."""
         dt = dt or paper_dt(dp)
-        relaxed = relax > dt
+        relaxed = relax is not None
         # The gravity-off 30 and 45 deg runs at dp 0.005 also serve the pressure profile, which needs
         # snapshots: their Output stage is left out of every wall time quoted.
         snapshots = g == 0 and dp == 0.005 and b in (30, 45) and dt == paper_dt(dp) and not relaxed
@@ -260,19 +261,20 @@ def block_similarity(R):
             f"exact {', '.join(f'{EXACT[b]:g}' for b in DEADRISES)}.\n\n" + "\n".join(lines))
 
 
-DT_SWEEP_RELAX = 0.0004  # the step the dp 0.01 results are quoted at
+DT_SWEEP_CASE_STEP = 0.0004  # the cases' step at dp 0.01, the default relaxation time below it
 
 
 def block_dt_sweep(R):
     lines = ["| deadrise | scheme | dt (s) | raw C (vs exact) | noise s.e. | osc. | largest fifth departure | wall (s) |",
              "|---|---|---|---|---|---|---|---|"]
-    variants = [("paper", 0.0, (45,)), ("consistent", 0.0, (30, 45, 60)),
-                (f"consistent, relaxation time {DT_SWEEP_RELAX:g} s", DT_SWEEP_RELAX, (30, 45, 60))]
+    variants = [("paper", None, (45,)),
+                (f"consistent (relaxation time the case's step, {DT_SWEEP_CASE_STEP:g} s)", None, (30, 45, 60)),
+                ("consistent, `-consistent_relaxation_time 0` (one step)", 0.0, (30, 45, 60))]
     for b in (30, 45, 60):
         for label, relax, wedges in variants:
             if b not in wedges:
                 continue
-            sch = label.split(",")[0]
+            sch = label.split(",")[0].split(" ")[0]
             raws = []
             for dt in (0.0004, 0.0002, 0.0001):
                 s = R.wedge(b, 0.0, 0.01, sch, dt=dt, relax=relax)
@@ -282,10 +284,12 @@ def block_dt_sweep(R):
                              f"{s['wall_seconds']:.0f} |")
             lines.append(f"| {b} | {label} | spread | {100 * (max(raws) - min(raws)) / statistics.fmean(raws):.1f}% "
                          "of the mean | | | | |")
-    relaxed = R.wedge(45, 0.0, 0.01, "consistent", dt=0.0001, relax=DT_SWEEP_RELAX)["command"]
+    one_step = R.wedge(45, 0.0, 0.01, "consistent", dt=0.0001, relax=0.0)["command"]
     return (f"dp 0.01, gravity off: `{R.wedge(45, 0.0, 0.01, 'paper', dt=0.0001)['command']}` and the same at each "
-            f"deadrise, dt and `-scheme`; with the relaxation time `{relaxed}` (at dt {DT_SWEEP_RELAX:g} s it is "
-            "the consistent scheme's own run: a relaxation time of one step changes nothing).\n\n" + "\n".join(lines))
+            f"deadrise, dt and `-scheme`. With `-dt` below the case's step at this dp ({DT_SWEEP_CASE_STEP:g} s) the "
+            "consistent scheme takes that step as its relaxation time; the one-step rows, "
+            f"`{one_step}`, are the source without it (at dt {DT_SWEEP_CASE_STEP:g} s the two are one run).\n\n"
+            + "\n".join(lines))
 
 
 def block_noise(R):

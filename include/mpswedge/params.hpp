@@ -113,6 +113,7 @@ struct Params {
   // in place of one step; the divergence made within the step is still removed at once.
   // Then the pressure that this part drives does not grow as dt falls (docs/method.md). 0: dt.
   double consistent_relaxation_time = 0;
+  bool relaxation_from_case = false;  // set to the case's step at this dp, -dt being below it
   // Consistent scheme: the largest gain of the shift on any lattice mode (shifting.hpp); the
   // velocity form's |u| dt is limited to keep it. 1: no mode overshoots; 0: no limit.
   double consistent_shift_gain = 1;
