@@ -24,7 +24,7 @@ namespace {
 std::map<std::string, std::string> g_case_keys;  // key -> case file and line its value came from
 // The case file's own dp and dt (empty: not in the file), and whether the command line gave them.
 struct CaseStep {
-  std::string dp, dt;
+  std::string dp, dt, velocity;
   bool dp_given = false, dt_given = false;
 } g_case_step;
 
@@ -136,6 +136,7 @@ PetscErrorCode loadCaseFile(MPI_Comm comm, Params &p) {
     }
     if (key == "dp") g_case_step.dp = value;
     if (key == "dt") g_case_step.dt = value;
+    if (key == "velocity") g_case_step.velocity = value;
   }
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -323,7 +324,7 @@ PetscErrorCode processOptions(MPI_Comm comm, Params &p) {
   PetscCall(PetscOptionsEnum("-consistent_operator", "-scheme consistent: PPE operator, laplacian (compact, radius re_density) or product (D G, an exact projection)", "", kConsistentOperators, c_operator, &c_operator, NULL));
   PetscCall(PetscOptionsEnum("-consistent_weight", "-scheme consistent: pair weight of the gradient and divergence, mps (W/r^2), kernel (W) or quadratic ((1 - r/re)^2)", "", kConsistentWeights, c_weight, &c_weight, NULL));
   PetscCall(PetscOptionsReal("-consistent_stabilisation", "-consistent_operator product: weight of the compact Laplacian added to D G, in (0, 100]", "", p.consistent_stabilisation, &p.consistent_stabilisation, NULL));
-  PetscCall(PetscOptionsReal("-consistent_relaxation_time", "-scheme consistent: time (s) over which the source removes the divergence the last correction left and the density deviation, >= dt; 0: one step (the divergence made in a step is always removed at once); not given: the case's step at this dp when -dt is below it, else one step", "", p.consistent_relaxation_time, &p.consistent_relaxation_time, &relaxation_given));
+  PetscCall(PetscOptionsReal("-consistent_relaxation_time", "-scheme consistent: time (s) over which the source removes the divergence the last correction left and the density deviation, >= dt; 0: one step (the divergence made in a step is always removed at once); not given: the case's step at this dp and velocity when -dt is below it, else one step", "", p.consistent_relaxation_time, &p.consistent_relaxation_time, &relaxation_given));
   PetscCall(PetscOptionsReal("-consistent_shift_gain", "-scheme consistent: largest gain of the shift on any lattice mode, in [0, 2) (1: none overshoots from one step to the next; 0: no limit); the velocity form's |u| dt is limited to keep it", "", p.consistent_shift_gain, &p.consistent_shift_gain, NULL));
   PetscCall(PetscOptionsEnum("-consistent_wall_velocity", "-scheme consistent: the velocity a wall neighbour shows the divergence, rigid (its own), slip (its own normal one and the mean of the water's within re along it) or normal (each pair's relative velocity along the wall's normal only)", "", kWallVelocities, c_wall, &c_wall, NULL));
   PetscCall(logical("-consistent_surface_blend", "-scheme consistent: PPE rows (fluid and wall) blend into P = 0 as n/n0 falls from surface_beta to surface_beta_low", p.consistent_surface_blend));
@@ -415,14 +416,17 @@ PetscErrorCode processOptions(MPI_Comm comm, Params &p) {
       p.dt = std::strtod(buf, nullptr);
       p.dt_scaled_from = {case_dt, case_dp};
     }
-    // Refining dt alone below the case's step at this dp: the consistent scheme's relaxation
-    // time, unless given (or -ppe_gamma_dt), is that step, so that the force history stays
-    // the one made at it (method.md, "The relaxation time"); at or above it, one step.
-    double step = 0;
+    // Refining dt alone below the case's step at this dp and speed (its dt scaled by dp and
+    // by 1/velocity: the same V dt / dp): the consistent scheme's relaxation time, unless
+    // given (or -ppe_gamma_dt), is that step, so that the force history stays the one made
+    // at it (method.md, "The relaxation time"); at or above it, one step.
+    double step = 0, case_v = Params{}.velocity;
+    if (!cs.velocity.empty()) parseNumber(cs.velocity.c_str(), case_v);
     if (!p.dt_auto && p.scheme == Scheme::Consistent && !relaxation_given && p.ppe_gamma_dt == 0 &&
-        parseNumber(cs.dp.c_str(), case_dp) && parseNumber(cs.dt.c_str(), case_dt) && case_dp > 0) {
+        parseNumber(cs.dp.c_str(), case_dp) && parseNumber(cs.dt.c_str(), case_dt) && case_dp > 0 &&
+        p.velocity > 0 && case_v > 0) {
       char buf[32];
-      std::snprintf(buf, sizeof(buf), "%.12g", case_dt * p.dp / case_dp);
+      std::snprintf(buf, sizeof(buf), "%.12g", case_dt * (p.dp / case_dp) * (case_v / p.velocity));
       step = std::strtod(buf, nullptr);
     }
     if (step > 0 && p.dt < step * (1 - 1e-9)) p.consistent_relaxation_time = step, p.relaxation_from_case = true;

@@ -162,9 +162,9 @@ TEST_CASE("case time step follows -dp unless -dt is given", "[scene]") {
   PetscOptionsClear(NULL);
 }
 
-// Refining dt alone below the case's step at this dp gives the consistent scheme that step
-// as its relaxation time, unless one is given (0 included) or -ppe_gamma_dt is; at or above
-// the case's step, and with the paper scheme, one step.
+// Refining dt alone below the case's step at this dp and speed (the same V dt / dp) gives the
+// consistent scheme that step as its relaxation time, unless one is given (0 included) or
+// -ppe_gamma_dt is; at or above the case's step, and with the paper scheme, one step.
 TEST_CASE("relaxation time: the case's step when -dt refines it", "[scene]") {
   struct Expect {
     const char *opts;
@@ -177,7 +177,9 @@ TEST_CASE("relaxation time: the case's step when -dt refines it", "[scene]") {
                {"-case wedge45 -dp 0.01 -dt 0.0002 -consistent_relaxation_time 0", 0},
                {"-case wedge45 -dp 0.01 -dt 0.0001 -consistent_relaxation_time 0.0002", 0.0002},
                {"-case wedge45 -dp 0.01 -dt 0.0002 -ppe_gamma_dt 0.0004", 0},
-               {"-case wedge45 -scheme paper -dp 0.01 -dt 0.0002", 0}};
+               {"-case wedge45 -scheme paper -dp 0.01 -dt 0.0002", 0},
+               {"-case wedge45 -dp 0.02 -velocity 5 -dt 0.0002", 0},
+               {"-case wedge45 -velocity 2 -dt 0.00005", 0.0001}};
   for (const auto &e : cases) {
     INFO(e.opts);
     testutil::setOptions(e.opts);
