@@ -28,6 +28,13 @@ struct CaseStep {
   bool dp_given = false, dt_given = false;
 } g_case_step;
 
+// To 12 digits, so that 0.0002 s scaled from dp 0.005 to 0.01 is 0.0004 as if typed.
+double asTyped(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.12g", x);
+  return std::strtod(buf, nullptr);
+}
+
 bool fileExists(const std::string &path) {
   struct stat st;
   return stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
@@ -410,10 +417,7 @@ PetscErrorCode processOptions(MPI_Comm comm, Params &p) {
     const CaseStep &cs = g_case_step;
     if (!p.dt_auto && cs.dp_given && !cs.dt_given && parseNumber(cs.dp.c_str(), case_dp) &&
         parseNumber(cs.dt.c_str(), case_dt) && case_dp > 0 && p.dp > 0 && p.dp != case_dp) {
-      // To 12 digits, so that 0.0002 s scaled from dp 0.005 to 0.01 is 0.0004 as if typed.
-      char buf[32];
-      std::snprintf(buf, sizeof(buf), "%.12g", case_dt * p.dp / case_dp);
-      p.dt = std::strtod(buf, nullptr);
+      p.dt = asTyped(case_dt * p.dp / case_dp);
       p.dt_scaled_from = {case_dt, case_dp};
     }
     // Refining dt alone below the case's step at this dp and speed (its dt scaled by dp and
@@ -424,11 +428,8 @@ PetscErrorCode processOptions(MPI_Comm comm, Params &p) {
     if (!cs.velocity.empty()) parseNumber(cs.velocity.c_str(), case_v);
     if (!p.dt_auto && p.scheme == Scheme::Consistent && !relaxation_given && p.ppe_gamma_dt == 0 &&
         parseNumber(cs.dp.c_str(), case_dp) && parseNumber(cs.dt.c_str(), case_dt) && case_dp > 0 &&
-        p.velocity > 0 && case_v > 0) {
-      char buf[32];
-      std::snprintf(buf, sizeof(buf), "%.12g", case_dt * (p.dp / case_dp) * (case_v / p.velocity));
-      step = std::strtod(buf, nullptr);
-    }
+        p.velocity > 0 && case_v > 0)
+      step = asTyped(case_dt * (p.dp / case_dp) * (case_v / p.velocity));
     if (step > 0 && p.dt < step * (1 - 1e-9)) p.consistent_relaxation_time = step, p.relaxation_from_case = true;
   }
 
