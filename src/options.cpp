@@ -424,8 +424,8 @@ PetscErrorCode processOptions(MPI_Comm comm, Params &p) {
     // by 1/velocity: the same V dt / dp): the consistent scheme's relaxation time, unless
     // given (or -ppe_gamma_dt), is that step, so that the force history stays the one made
     // at it (method.md, "The relaxation time"); at or above it, one step.
-    double step = 0, case_v = Params{}.velocity;
-    if (!cs.velocity.empty()) parseNumber(cs.velocity.c_str(), case_v);
+    double step = 0, case_v = Params{}.velocity, v;
+    if (!cs.velocity.empty() && parseNumber(cs.velocity.c_str(), v)) case_v = v;
     if (!p.dt_auto && p.scheme == Scheme::Consistent && !relaxation_given && p.ppe_gamma_dt == 0 &&
         parseNumber(cs.dp.c_str(), case_dp) && parseNumber(cs.dt.c_str(), case_dt) && case_dp > 0 &&
         p.velocity > 0 && case_v > 0)

@@ -139,7 +139,7 @@ PetscErrorCode Simulation::setup() {
     PetscCall(PetscPrintf(comm_, "  dt: the case's %g s at dp %g m, scaled with -dp to keep dt/dp (give -dt to fix it)\n",
                           p_.dt_scaled_from.first, p_.dt_scaled_from.second));
   if (p_.relaxation_from_case)
-    PetscCall(PetscPrintf(comm_, "  relaxation time %g s: the case's step at this dp, which -dt refines (give "
+    PetscCall(PetscPrintf(comm_, "  relaxation time %g s: the case's step at this dp and velocity, above dt (give "
                           "-consistent_relaxation_time 0 for one step)\n", p_.consistent_relaxation_time));
   PetscCall(scene_->describe(comm_, p_));
   summary_.memory_startup = peakResidentBytes();

@@ -446,9 +446,14 @@ PetscErrorCode checkRestartCompatible(MPI_Comm comm, const std::string &path, co
   int count = 0;
   char buf[256];
   const auto now = numericParams(p);
+  // The consistent scheme's own options mean nothing to a run of the paper scheme.
+  bool file_paper = false;
+  for (const auto &kv : info.names) file_paper = file_paper || (kv.first == "scheme" && kv.second == "paper");
+  const bool both_paper = file_paper && p.scheme == Scheme::Paper;
+  auto unused = [&](const std::string &name) { return both_paper && name.rfind("consistent_", 0) == 0; };
   for (std::size_t k = 0; k < now.size() && k < info.numbers.size(); ++k) {
     const std::string name = now[k].name;
-    if (name == "t_end" || name == "window_start" || name == "window_end") continue;
+    if (name == "t_end" || name == "window_start" || name == "window_end" || unused(name)) continue;
     const double file = info.numbers[k].second, run = now[k].value;
     if (std::fabs(file - run) <= 1e-12 * std::max(1.0, std::fabs(file))) continue;
     std::snprintf(buf, sizeof(buf), "%s-%s %g in the snapshot, %g in this run", count ? "; " : "", name.c_str(), file, run);
@@ -457,7 +462,7 @@ PetscErrorCode checkRestartCompatible(MPI_Comm comm, const std::string &path, co
   }
   const auto named = namedParams(p);
   for (std::size_t k = 0; k < named.size() && k < info.names.size(); ++k) {
-    if (info.names[k].second == named[k].value) continue;
+    if (info.names[k].second == named[k].value || unused(named[k].name)) continue;
     std::snprintf(buf, sizeof(buf), "%s-%s %s in the snapshot, %s in this run", count ? "; " : "", named[k].name,
                   info.names[k].second.c_str(), named[k].value.c_str());
     changes += buf;

@@ -269,9 +269,10 @@ add_test(NAME restart_free_fall_3dof
 set_tests_properties(restart_free_fall_3dof PROPERTIES ENVIRONMENT "${MPIEXEC_ENV}" PROCESSORS 2 TIMEOUT 600)
 
 # With a relaxation time the next source reads the divergence the last correction left: the
-# snapshot carries it, and a restart continues the same run, byte for byte.
+# snapshot carries it, and a restart continues the same run, byte for byte. Here it is the
+# default one, the case's step at dp 0.02 (0.0008 s), which -dt 0.0004 refines.
 add_test(NAME restart_relaxation_time
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/restart_exact.sh ${CMAKE_CURRENT_BINARY_DIR}/restart_relaxation
                  ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:mpswedge> -case wedge45 -scheme consistent -dp 0.02 -dt 0.0004
-                 -consistent_relaxation_time 0.0008 -t_end 0.06)
+                 -t_end 0.06)
 set_tests_properties(restart_relaxation_time PROPERTIES ENVIRONMENT "${MPIEXEC_ENV}" PROCESSORS 2 TIMEOUT 600)

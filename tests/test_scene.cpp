@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstring>
 #include <set>
 #include <vector>
 
@@ -185,7 +186,8 @@ TEST_CASE("relaxation time: the case's step when -dt refines it", "[scene]") {
     testutil::setOptions(e.opts);
     mpswedge::Params p;
     REQUIRE(mpswedge::processOptions(PETSC_COMM_WORLD, p) == 0);
-    CHECK(p.relaxationTime() == e.relaxation);  // exactly: rounded to 12 digits, as typed
+    CHECK(p.consistent_relaxation_time == e.relaxation);  // exactly: rounded to 12 digits, as typed
+    CHECK(p.relaxation_from_case == (e.relaxation > 0 && !std::strstr(e.opts, "-consistent_relaxation_time")));
   }
   PetscOptionsClear(NULL);
 }

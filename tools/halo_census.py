@@ -15,15 +15,16 @@ import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "tools"))
-from mpslog import mpirun, run_or_exit  # noqa: E402
+from mpslog import default_scheme, mpirun, run_or_exit  # noqa: E402
 
 
 def census(args, n):
-    out = os.path.join(args.out, f"n{n}")
+    scheme = args.scheme or default_scheme(args.exe)
+    out = os.path.join(args.out, f"n{n}-{scheme}")  # a folder names its scheme: never reused for another
     if args.reuse and os.path.exists(os.path.join(out, "summary.json")):
         return json.load(open(os.path.join(out, "summary.json")))
     cmd = mpirun(n, oversubscribe=True) + ["--mca", "mpi_yield_when_idle", "1",
-           args.exe, "-case", args.case, "-dp", str(args.dp)] + (["-scheme", args.scheme] if args.scheme else []) + [
+           args.exe, "-case", args.case, "-dp", str(args.dp), "-scheme", scheme,
            "-t_end", repr(args.steps * args.dt), "-dt", repr(args.dt), "-output_dir", out,
            "-progress_interval", "100000", "-output_interval", "0"]
     run_or_exit(cmd)

@@ -30,7 +30,7 @@ import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "tools"))
-from mpslog import EXACT, PAPER_MPS, mpirun, paper_dt, run_or_exit  # noqa: E402
+from mpslog import EXACT, PAPER_MPS, default_scheme, mpirun, paper_dt, run_or_exit  # noqa: E402
 
 
 # The cases' tank (cases/wedge*.case): 3 m long, 1 m of water, 1.5 m high.
@@ -69,9 +69,10 @@ def check_offsets(offsets):
 
 
 def scheme_options(args):
-    """-scheme of the runs and its run-key suffix; none given: the binary's default."""
-    scheme = getattr(args, "scheme", None)
-    return (["-scheme", scheme], f"-{scheme}") if scheme else ([], "")
+    """-scheme of the runs and its run-key suffix, the binary's default when none is given: a
+    key always names its scheme, so a run of another scheme is never reused."""
+    scheme = getattr(args, "scheme", None) or default_scheme(args.exe)
+    return ["-scheme", scheme], f"-{scheme}"
 
 
 def one(args, b, g, dp, off):

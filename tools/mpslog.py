@@ -1,4 +1,5 @@
 """Shared by the tools: running mpswedge under mpirun, reading PETSc's -log_view output, the reference values."""
+import functools
 import os
 import re
 import statistics
@@ -71,3 +72,13 @@ def stretch_means(rows, edges, column):
         vals = [r[column] for r in rows if a <= r["t"] < b or (b == edges[-1] and r["t"] == b)]
         out.append(statistics.fmean(vals) if vals else float("nan"))
     return out
+
+
+@functools.lru_cache(maxsize=None)
+def default_scheme(exe):
+    """The binary's own default -scheme, as its -help prints it (`-scheme <now S : ...>`)."""
+    r = subprocess.run([exe, "-help"], capture_output=True, text=True, env=ENV)
+    m = re.search(r"^\s*-scheme <now (\w+)", r.stdout + r.stderr, re.M)
+    if not m:
+        sys.exit(f"{exe} -help does not show -scheme's default")
+    return m.group(1)

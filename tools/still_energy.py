@@ -66,12 +66,15 @@ def main():
     print("|---|---|---|---|---|---|---|")
     for run, s in summaries:
         t0, t1 = s["window"]
-        scheme = s.get("scheme", "paper")  # the wedge run's: the still tank must drift as it does
-        key = f"{os.path.basename(s['case'])}-dp{s['dp']:g}-dt{s['dt']:g}-g{s['gravity']:g}-t{s['t_end']:g}-{scheme}"
+        # The wedge run's scheme and relaxation time: the still tank must drift as it does.
+        scheme, relax = s.get("scheme", "paper"), s.get("consistent_relaxation_time", 0.0)
+        key = (f"{os.path.basename(s['case'])}-dp{s['dp']:g}-dt{s['dt']:g}-g{s['gravity']:g}-t{s['t_end']:g}-{scheme}"
+               f"-T{relax:g}")
         still = os.path.join(args.out, key)
         if not os.path.exists(os.path.join(still, "force.csv")) or not os.path.exists(os.path.join(still, "summary.json")):
             os.makedirs(still, exist_ok=True)
-            cmd = mpirun(args.ranks) + [args.exe, "-case", s["case"], "-scheme", scheme, "-scene", "hydrostatic", "-dp", repr(s["dp"]),
+            cmd = mpirun(args.ranks) + [args.exe, "-case", s["case"], "-scheme", scheme, "-consistent_relaxation_time",
+                                        repr(relax), "-scene", "hydrostatic", "-dp", repr(s["dp"]),
                                         "-dt", repr(s["dt"]), "-gravity", repr(s["gravity"]), "-t_end", repr(s["t_end"]),
                                         "-output_interval", "0", "-output_dir", still, "-progress_interval", "100000"]
             run_or_exit(cmd)

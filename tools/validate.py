@@ -31,7 +31,7 @@ import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "tools"))
-from mpslog import ENV, EXACT, PAPER_MPS, mpirun, paper_dt, run_or_exit, stage_times  # noqa: E402
+from mpslog import EXACT, PAPER_MPS, default_scheme, mpirun, paper_dt, run_or_exit, stage_times  # noqa: E402
 
 PY = "/usr/bin/python3"
 SCHEMES = ["paper", "consistent"]
@@ -53,15 +53,6 @@ def code_stamp(exe):
             if line:
                 h.update((" ".join(line) + "\n").encode())
     return h.hexdigest()[:16]
-
-
-def default_scheme(exe):
-    """The binary's own default -scheme, as its -help prints it (`-scheme <now S : ...>`)."""
-    r = subprocess.run([exe, "-help"], capture_output=True, text=True, env=ENV)
-    m = re.search(r"^\s*-scheme <now (\w+)", r.stdout + r.stderr, re.M)
-    if not m:
-        sys.exit(f"{exe} -help does not show -scheme's default")
-    return m.group(1)
 
 
 class Runner:
