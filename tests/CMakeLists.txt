@@ -214,7 +214,8 @@ function(mpswedge_snapshot_check mode)
     set_tests_properties(snapshot_${mode} PROPERTIES FIXTURES_REQUIRED snapshot_run)
   endif()
 endfunction()
-foreach(mode run restart_same restart_other restart_allowed restart_older post xdmf bad_files bad_restart_keeps_output)
+foreach(mode run restart_same restart_other restart_allowed restart_older restart_before_scheme post xdmf bad_files
+             bad_restart_keeps_output)
   mpswedge_snapshot_check(${mode})
 endforeach()
 # A damaged or foreign file stops -restart and mpswedge-post with a clear message.

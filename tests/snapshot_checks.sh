@@ -6,6 +6,8 @@
 #   restart_other  restart at step 50 on 1 and on 3 ranks: Fy within 1e-6 relative
 #   restart_allowed  restart at step 50 with a changed physics option and -restart_allow_changes
 #   restart_older  the same from a file without the attributes added to version 2 later
+#   restart_before_scheme  a file without the scheme's attributes reads as the paper scheme's,
+#                  and one with the older consistent_wall_slip 1 as slip walls: both refused
 #   post           mpswedge-post reproduces force.csv within 1e-10 relative
 #   xdmf           the XDMF parses and every dataset it names exists with its shape
 #   bad_files      prepares a truncated, a text and a foreign HDF5 file for the bad-input tests
@@ -57,6 +59,30 @@ f = h5py.File(sys.argv[1], 'r+')
 for k in ('wedge_depth', 'ppe_gamma_dt'): del f.attrs[k]" "$dir/older.h5"
     run -n 2 "$exe" "${opts[@]}" -restart "$dir/older.h5" -output_dir "$dir/older" > "$dir/older.log"
     echo -n "restart from a file without the later attributes: " && compare "$dir/full/force.csv" "$dir/older/force.csv" 1e-6
+    ;;
+  restart_before_scheme)
+    # Files written before -scheme and -consistent_wall_velocity were attributes ran the paper
+    # scheme and, in the consistent scheme, rigid walls or (consistent_wall_slip 1) slip ones:
+    # a restart of this run's (consistent, normal walls) snapshot so stripped must be refused,
+    # naming what the file then says.
+    for variant in paper slip; do
+      cp "$dir/full/snapshots/snap_000050.h5" "$dir/before_$variant.h5"
+      /usr/bin/python3 -c "import h5py, sys
+f = h5py.File(sys.argv[1], 'r+')
+del f.attrs['consistent_wall_velocity']
+if sys.argv[2] == 'paper':
+    del f.attrs['scheme']
+else:
+    f.attrs['consistent_wall_slip'] = 1.0" "$dir/before_$variant.h5" "$variant"
+      want="-scheme paper in the snapshot, consistent in this run"
+      [ "$variant" = slip ] && want="-consistent_wall_velocity slip in the snapshot, normal in this run"
+      if run -n 1 "$exe" "${opts[@]}" -restart "$dir/before_$variant.h5" -output_dir "$dir/before_$variant" \
+          > "$dir/before_$variant.log" 2>&1; then
+        echo "restart from $dir/before_$variant.h5 was not refused"; exit 1
+      fi
+      grep -F -- "$want" "$dir/before_$variant.log" > /dev/null || { echo "no '$want' in $dir/before_$variant.log"; exit 1; }
+      echo "a file without the $variant attributes: refused, the message names: $want"
+    done
     ;;
   post)
     run -n 2 "$post" "$dir/full" | tee "$dir/post.log"
