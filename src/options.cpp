@@ -415,8 +415,9 @@ PetscErrorCode processOptions(MPI_Comm comm, Params &p) {
     // dp"). -dt on the command line wins.
     double case_dp, case_dt;
     const CaseStep &cs = g_case_step;
-    if (!p.dt_auto && cs.dp_given && !cs.dt_given && parseNumber(cs.dp.c_str(), case_dp) &&
-        parseNumber(cs.dt.c_str(), case_dt) && case_dp > 0 && p.dp > 0 && p.dp != case_dp) {
+    const bool case_step = !p.dt_auto && parseNumber(cs.dp.c_str(), case_dp) && parseNumber(cs.dt.c_str(), case_dt) &&
+                           case_dp > 0;  // the case file gives a numeric dp and dt
+    if (case_step && cs.dp_given && !cs.dt_given && p.dp > 0 && p.dp != case_dp) {
       p.dt = asTyped(case_dt * p.dp / case_dp);
       p.dt_scaled_from = {case_dt, case_dp};
     }
@@ -426,9 +427,8 @@ PetscErrorCode processOptions(MPI_Comm comm, Params &p) {
     // at it (method.md, "The relaxation time"); at or above it, one step.
     double step = 0, case_v = Params{}.velocity, v;
     if (!cs.velocity.empty() && parseNumber(cs.velocity.c_str(), v)) case_v = v;
-    if (!p.dt_auto && p.scheme == Scheme::Consistent && !relaxation_given && p.ppe_gamma_dt == 0 &&
-        parseNumber(cs.dp.c_str(), case_dp) && parseNumber(cs.dt.c_str(), case_dt) && case_dp > 0 &&
-        p.velocity > 0 && case_v > 0)
+    if (case_step && p.scheme == Scheme::Consistent && !relaxation_given && p.ppe_gamma_dt == 0 && p.velocity > 0 &&
+        case_v > 0)
       step = asTyped(case_dt * (p.dp / case_dp) * (case_v / p.velocity));
     if (step > 0 && p.dt < step * (1 - 1e-9)) p.consistent_relaxation_time = step, p.relaxation_from_case = true;
   }

@@ -295,15 +295,17 @@ PetscErrorCode readSnapshot(MPI_Comm comm, const std::string &option, const std:
     attrs = attrs && (readAttr(file, q.name, v) || q.since != kFirst);
     info.numbers.emplace_back(q.name, v);
   }
+  // A file from before -consistent_wall_velocity ran slip walls where its consistent_wall_slip is 1.
+  bool older_slip = false;
+  for (const auto &num : info.numbers) older_slip = older_slip || (num.first == "consistent_wall_slip" && num.second == 1);
   for (const auto &q : namedParams(Params{})) {
     std::string v;
-    attrs = attrs && (readAttr(file, q.name, v) || (q.since != kFirst && (v = q.was ? q.was : q.value, true)));
+    if (!readAttr(file, q.name, v)) {
+      attrs = attrs && q.since != kFirst;
+      v = std::string(q.name) == "consistent_wall_velocity" && older_slip ? "slip" : q.was ? q.was : q.value;
+    }
     info.names.emplace_back(q.name, v);
   }
-  for (auto &kv : info.names)  // a file from before -consistent_wall_velocity ran slip walls if it says so
-    if (kv.first == "consistent_wall_velocity" && H5Aexists(file, kv.first.c_str()) <= 0)
-      for (const auto &num : info.numbers)
-        if (num.first == "consistent_wall_slip" && num.second == 1) kv.second = "slip";
   PetscCheck(attrs, comm, PETSC_ERR_FILE_UNEXPECTED, "%s %s: an option attribute is missing", opt, file_name);
 
   IdBlocks b;

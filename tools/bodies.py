@@ -22,7 +22,7 @@ import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "tools"))
-from mpslog import mpirun, run_or_exit  # noqa: E402
+from mpslog import default_scheme, mpirun, run_or_exit  # noqa: E402
 
 
 def rows(path):
@@ -171,13 +171,14 @@ def main():
     ap.add_argument("what", choices=["zhao", "cylinder", "heel"])
     ap.add_argument("--dp", type=float, default=0.005)
     ap.add_argument("--ranks", type=int, default=2)
-    ap.add_argument("--scheme", default="consistent")
+    ap.add_argument("--scheme", choices=["paper", "consistent"], default=None, help="-scheme (default: the binary's)")
     ap.add_argument("--options", default="", help="more mpswedge options for every run (e.g. '-consistent_wall_velocity normal'); name --out after them")
     ap.add_argument("--gravity-off", action="store_true", help="cylinder: the slamming part alone")
     ap.add_argument("--out", default="out/bodies")
     ap.add_argument("--exe", default=os.path.join(ROOT, "build", "mpswedge"))
     ap.add_argument("--no-run", action="store_true", help="read the runs already in --out")
     args = ap.parse_args()
+    args.scheme = args.scheme or default_scheme(args.exe)
     {"zhao": zhao, "cylinder": cylinder, "heel": heel}[args.what](args)
 
 

@@ -258,14 +258,15 @@ DT_SWEEP_CASE_STEP = 0.0004  # the cases' step at dp 0.01, the default relaxatio
 def block_dt_sweep(R):
     lines = ["| deadrise | scheme | dt (s) | raw C (vs exact) | noise s.e. | osc. | largest fifth departure | wall (s) |",
              "|---|---|---|---|---|---|---|---|"]
-    variants = [("paper", None, (45,)),
-                (f"consistent (relaxation time the case's step, {DT_SWEEP_CASE_STEP:g} s)", None, (30, 45, 60)),
-                ("consistent, `-consistent_relaxation_time 0` (one step)", 0.0, (30, 45, 60))]
+    # (label, scheme, -consistent_relaxation_time or None for the default, wedges)
+    variants = [("paper", "paper", None, (45,)),
+                (f"consistent (relaxation time the case's step, {DT_SWEEP_CASE_STEP:g} s)", "consistent", None,
+                 (30, 45, 60)),
+                ("consistent, `-consistent_relaxation_time 0` (one step)", "consistent", 0.0, (30, 45, 60))]
     for b in (30, 45, 60):
-        for label, relax, wedges in variants:
+        for label, sch, relax, wedges in variants:
             if b not in wedges:
                 continue
-            sch = label.split(",")[0].split(" ")[0]
             raws = []
             for dt in (0.0004, 0.0002, 0.0001):
                 s = R.wedge(b, 0.0, 0.01, sch, dt=dt, relax=relax)

@@ -89,8 +89,8 @@ struct Params {
   Placement placement = Placement::Conforming;
 
   // Pressure Poisson equation and stabilisation.
-  // The default since it gives the smoother and dt-independent force (docs/method.md, "The
-  // default scheme"); -scheme paper is the paper's, bit for bit.
+  // The default: the smoother force, kept as dt alone is refined (docs/method.md, "The
+  // consistent scheme", "Why it is the default"); -scheme paper is the paper's, bit for bit.
   Scheme scheme = Scheme::Consistent;
   ConsistentOperator consistent_operator = ConsistentOperator::Laplacian;
   ConsistentWeight consistent_weight = ConsistentWeight::Quadratic;
