@@ -85,7 +85,7 @@ auto bodyAttributes(State &st) {
 }
 
 // When a parameter joined the snapshot's attributes, which says what a file without it ran
-// with: kFirst, required (its absence stops the restart); kLater, today's default; kWasOff,
+// with: kFirst, required (its absence stops the restart); kLater, the current default; kWasOff,
 // 0 (it was off then, whatever the default is now). A named one whose default has changed
 // since says what it was then.
 enum Since { kFirst, kLater, kWasOff };
