@@ -335,6 +335,7 @@ PetscErrorCode processOptions(MPI_Comm comm, Params &p) {
   PetscCall(PetscOptionsReal("-consistent_shift_gain", "-scheme consistent: largest gain of the shift on any lattice mode, in [0, 2) (1: none overshoots from one step to the next; 0: no limit); the velocity form's |u| dt is limited to keep it", "", p.consistent_shift_gain, &p.consistent_shift_gain, NULL));
   PetscCall(PetscOptionsEnum("-consistent_wall_velocity", "-scheme consistent: the velocity a wall neighbour shows the divergence, rigid (its own), slip (its own normal one and the mean of the water's within re along it) or normal (each pair's relative velocity along the wall's normal only)", "", kWallVelocities, c_wall, &c_wall, NULL));
   PetscCall(logical("-consistent_surface_blend", "-scheme consistent: PPE rows (fluid and wall) blend into P = 0 as n/n0 falls from surface_beta to surface_beta_low", p.consistent_surface_blend));
+  PetscCall(PetscOptionsReal("-consistent_asymmetry_blend", "-scheme consistent, with -consistent_surface_blend: width in |F|/|F|^0 of the band below surface_alpha over which a PPE row also blends into P = 0 as its asymmetry |F| rises, at any n, in [0, surface_alpha]; 0: by n alone", "", p.consistent_asymmetry_blend, &p.consistent_asymmetry_blend, NULL));
   PetscCall(PetscOptionsEnum("-consistent_collisions", "-scheme consistent: collisions by velocity (restitution kick, the paper's) or position (pair moved apart, velocities kept)", "", kCollisionModes, c_collisions, &c_collisions, NULL));
   PetscCall(PetscOptionsEnum("-ppe_divergence", "divergence in the PPE source: standard (MPS operator) or density_rate (from Dn/Dt, Khayyer & Gotoh 2009)", "", kDivergences, divergence, &divergence, NULL));
   PetscCall(PetscOptionsReal("-ppe_gamma", "weight of the number-density source in the PPE, in [0, 1]", "", p.ppe_gamma, &p.ppe_gamma, NULL));
@@ -567,6 +568,9 @@ PetscErrorCode processOptions(MPI_Comm comm, Params &p) {
              p.ppe_gamma_dt);
   PetscCheck(p.consistent_relaxation_time == 0 || p.consistent_relaxation_time >= p.dt, comm, PETSC_ERR_USER_INPUT,
              "-consistent_relaxation_time %g: must be 0 (one step) or >= dt = %g s", p.consistent_relaxation_time, p.dt);
+  PetscCheck(p.consistent_asymmetry_blend >= 0 && p.consistent_asymmetry_blend <= p.surface_alpha, comm,
+             PETSC_ERR_USER_INPUT, "-consistent_asymmetry_blend %g: must be in [0, surface_alpha = %g] (0: off)",
+             p.consistent_asymmetry_blend, p.surface_alpha);
   PetscCheck(p.consistent_shift_gain >= 0 && p.consistent_shift_gain < 2, comm, PETSC_ERR_USER_INPUT,
              "-consistent_shift_gain %g: must be in [0, 2) (at 2 the shift's fastest mode grows; 0: no limit)",
              p.consistent_shift_gain);

@@ -1,5 +1,6 @@
 #include "mpswedge/projection.hpp"
 
+#include "mpswedge/operators.hpp"
 #include "mpswedge/ppe.hpp"
 
 #include <algorithm>
@@ -181,6 +182,18 @@ struct Rows {
 };
 }  // namespace
 
+double rowBlend(const ProjectionSettings &set, double n_ratio, double asym) {
+  // theta rises from 0 at n/n0 = surface_beta_low to 1 at surface_beta ...
+  double theta = 1;
+  if (set.blend_high > set.blend_low)
+    theta = std::clamp((n_ratio - set.blend_low) / (set.blend_high - set.blend_low), 0.0, 1.0);
+  // ... and falls to 0 as |F| reaches the surface test's threshold, at any n: a particle the
+  // test flags (n below surface_beta, |F| above alpha) has P = 0, so its neighbour just below
+  // the threshold, or one with n above surface_beta whose test is not made, must have P near 0.
+  if (set.blend_alpha_width > 0) theta *= std::clamp((set.blend_alpha - asym) / set.blend_alpha_width, 0.0, 1.0);
+  return theta;
+}
+
 PetscErrorCode ProjectionOperator::build(MPI_Comm comm, const ParticleStore &s, const NeighbourList &nb,
                                          const LatticeConstants &c, const ProjectionWeights &div,
                                          const ProjectionWeights &grad, const std::vector<double> &source,
@@ -196,10 +209,6 @@ PetscErrorCode ProjectionOperator::build(MPI_Comm comm, const ParticleStore &s, 
   if (product) PetscCall(buildGradientMatrix(comm, s, grad, global_row, grad_row, nlocal));
   const double coef_n = 4.0 / (c.n0_lap * c.lambda), re2n = c.re_n * c.re_n;
   const double coef_l = (product ? set_.stabilisation : 1.0) * 4.0 / (compact_.n0_lap * compact_.lambda);
-  auto blend = [&](double n) {
-    if (set_.blend_high <= set_.blend_low) return 1.0;
-    return std::clamp((n / c.n0 - set_.blend_low) / (set_.blend_high - set_.blend_low), 0.0, 1.0);
-  };
   Rows d;
   rhs.assign(static_cast<std::size_t>(nlocal), 0);
   for (PetscInt r = 0; r < nlocal; ++r) {
@@ -234,12 +243,13 @@ PetscErrorCode ProjectionOperator::build(MPI_Comm comm, const ParticleStore &s, 
         if (global_row[j] >= 0) d.add(column(j), -a);
       });
     }
-    // Where the support is partly air (n below surface_beta n0: the spray root, a wall the
-    // water is only reaching) the row blends into the surface's P = 0, P = theta times what
-    // the row alone gives, theta rising from 0 at surface_beta_low to 1 at surface_beta.
+    // Where the support is partly air (the spray root, a wall the water is only reaching) the
+    // row blends into the surface's P = 0: P = theta times what the row alone gives (rowBlend).
     // So a particle that joins the interior, or a wall particle that the water reaches, takes
     // its pressure over several steps and not all at once.
-    const double theta = blend(s.n[i]);
+    const double n_ratio = s.n[i] / c.n0;  // at or below blend_low theta is 0 whatever |F| is
+    const bool by_asym = set_.blend_alpha_width > 0 && n_ratio > set_.blend_low;
+    const double theta = rowBlend(set_, n_ratio, by_asym ? asymmetry(s, nb, i, c) / c.f0 : 0.0);
     if (theta < 1) d.scale(theta), b *= theta;
     d.add(column(i), diag);
     d.close();

@@ -253,3 +253,59 @@ TEST_CASE("wall velocity normal: water going through a wall shows the rigid wall
   CHECK(largest > 0.1 * (W2 - W) / dp);       // the first rows see the water entering the wall
   CHECK(diff < 1e-12 * (W2 - W) / dp);        // the same sums, to round-off
 }
+
+// A particle pressed onto the water from the air (the spray root's particle closing on the
+// wedge, docs/method.md "The consistent scheme") passes from the surface (P = 0) into the PPE.
+// Its row's share theta of its own value must not jump there. With the blend by n alone it
+// does: the |F| test is made only below n = surface_beta n0, so a one-sided particle pressed
+// above that density leaves the surface with theta 1 in one step. The asymmetry band makes the
+// share continuous along the whole path.
+TEST_CASE("row blend: a particle's share of its row's pressure is continuous from the air onto the water",
+          "[projection]") {
+  const double dp = 0.01;
+  const int nx = 15, ny = 8;
+  auto s = testutil::lattice(nx, ny, dp);
+  const double top = (ny - 0.5) * dp, xc = 7.0 * dp;  // the top row, and midway between two of its particles
+  s.add(nx * ny, Kind::Fluid, Body::None, xc, top + 2.5 * dp);
+  s.owned = s.size();
+  const std::size_t probe = s.size() - 1;
+  const SurfaceCriteria crit;
+  auto share = [&](double width, double &n_ratio) {
+    const auto rest = testutil::detectAtRest(s, dp);
+    ProjectionSettings set;
+    set.blend_low = crit.beta_low, set.blend_high = crit.beta;
+    set.blend_alpha = crit.alpha, set.blend_alpha_width = width;
+    n_ratio = s.n[probe] / rest.c.n0;
+    if (s.surface[probe]) return 0.0;
+    return rowBlend(set, n_ratio, asymmetry(s, rest.nb, probe, rest.c) / rest.c.f0);
+  };
+  // From 2.5 dp above the top row down into it, in steps of 0.005 dp.
+  double jump_n_only = 0, jump_band = 0, prev_n_only = -1, prev_band = -1, n_max = 0, n_ratio = 0;
+  for (int k = 0; k <= 500; ++k) {
+    s.y[probe] = top + (2.5 - 0.005 * k) * dp;
+    const double a = share(0.0, n_ratio), b = share(0.2, n_ratio);
+    n_max = std::max(n_max, n_ratio);
+    if (prev_n_only >= 0) {
+      jump_n_only = std::max(jump_n_only, std::fabs(a - prev_n_only));
+      jump_band = std::max(jump_band, std::fabs(b - prev_band));
+    }
+    prev_n_only = a, prev_band = b;
+  }
+  // The band leaves the water's own rows whole: on the block every particle the test does not
+  // flag (all but its outer layer) keeps theta 1; the second row's |F| is 0.03 |F|^0.
+  s.y[probe] = top + 10 * dp;
+  const auto rest = testutil::detectAtRest(s, dp);
+  ProjectionSettings band;
+  band.blend_low = crit.beta_low, band.blend_high = crit.beta, band.blend_alpha = crit.alpha, band.blend_alpha_width = 0.2;
+  int whole = 0;
+  for (std::size_t i = 0; i < probe; ++i) {
+    if (s.surface[i]) continue;
+    CHECK(rowBlend(band, s.n[i] / rest.c.n0, asymmetry(s, rest.nb, i, rest.c) / rest.c.f0) == 1.0);
+    ++whole;
+  }
+  CHECK(whole == (nx - 2) * (ny - 2));
+  INFO("largest n/n0 on the path " << n_max);
+  CHECK(n_max > crit.beta);      // the path does press the particle past surface_beta n0
+  CHECK(jump_n_only > 0.5);      // by n alone: 0 to (nearly) 1 in one 0.005 dp step
+  CHECK(jump_band < 0.05);       // the band: |dtheta/dy| ~ 1/(0.2 f0) per unit |F|, ~0.02 per step
+}

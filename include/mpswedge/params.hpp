@@ -117,6 +117,12 @@ struct Params {
   // Consistent scheme: the largest gain of the shift on any lattice mode (shifting.hpp); the
   // velocity form's |u| dt is limited to keep it. 1: no mode overshoots; 0: no limit.
   double consistent_shift_gain = 1;
+  // Width, in |F|/|F|^0, of the band below surface_alpha over which a consistent PPE row blends
+  // into P = 0 as its particle's asymmetry rises (with -consistent_surface_blend); 0: by n only.
+  double consistent_asymmetry_blend = 0.2;
+  double asymmetryBlendWidth() const {
+    return scheme == Scheme::Consistent && consistent_surface_blend ? consistent_asymmetry_blend : 0;
+  }
   double shiftGainMax() const { return scheme == Scheme::Consistent ? consistent_shift_gain : 0; }
   double relaxationTime() const { return scheme == Scheme::Consistent ? consistent_relaxation_time : 0; }
   // The share of the last correction's residual divergence that the next source leaves out.
