@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 packages=(build-essential cmake ninja-build pkg-config
           petsc-dev libhypre-dev libopenmpi-dev openmpi-bin libhdf5-openmpi-dev hdf5-tools
           libmetis-dev catch2
-          python3-numpy python3-matplotlib python3-h5py)  # tools/ and tests use Debian's /usr/bin/python3
+          python3-numpy python3-matplotlib python3-h5py python3-scipy)  # tools/ and tests use Debian's /usr/bin/python3
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
