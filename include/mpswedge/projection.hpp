@@ -67,13 +67,6 @@ void projectionDivergence(const ParticleStore &s, const ProjectionWeights &w, st
 void projectionGradient(const ParticleStore &s, const ProjectionWeights &w, const std::vector<double> &phi,
                         std::vector<double> &gx, std::vector<double> &gy);
 
-// The share theta of its own value that a PPE row keeps, from its particle's n/n0 and, where
-// a width is set, its asymmetry |F|/|F|^0 (the surface test's measure): 1 in the water, 0 on
-// the free surface, continuous in both, so that no particle's pressure jumps between 0 and its
-// row's value when the surface test's flag turns over. asym is read only where width > 0.
-struct ProjectionSettings;
-double rowBlend(const ProjectionSettings &set, double n_ratio, double asym);
-
 struct ProjectionSettings {
   ConsistentOperator op = ConsistentOperator::Laplacian;
   double stabilisation = 1;      // Product: weight of the compact Laplacian
@@ -82,6 +75,12 @@ struct ProjectionSettings {
   double blend_alpha = 0, blend_alpha_width = 0;
   double rho = 1000, gravity = 0;
 };
+
+// The share theta of its own value that a PPE row keeps, from its particle's n/n0 and, where
+// a width is set, its asymmetry |F|/|F|^0 (the surface test's measure): 1 in the water, 0 on
+// the free surface, continuous in both, so that no particle's pressure jumps between 0 and its
+// row's value when the surface test's flag turns over. asym is read only where width > 0.
+double rowBlend(const ProjectionSettings &set, double n_ratio, double asym);
 
 class ProjectionOperator {
  public:
