@@ -88,7 +88,7 @@ PetscErrorCode Simulation::setup() {
     ps.op = p_.consistent_operator;
     ps.stabilisation = p_.consistent_stabilisation;
     if (p_.consistent_surface_blend) ps.blend_low = p_.surface_beta_low, ps.blend_high = p_.surface_beta;
-    if (p_.consistent_surface_blend) ps.blend_alpha = p_.surface_alpha, ps.blend_alpha_width = p_.consistent_asymmetry_blend;
+    ps.blend_alpha = p_.surface_alpha, ps.blend_alpha_width = p_.asymmetryBlendWidth();
     ps.rho = p_.rho, ps.gravity = p_.gravity;
     proj_.configure(ps, c_);
   }

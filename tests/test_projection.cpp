@@ -255,7 +255,7 @@ TEST_CASE("wall velocity normal: water going through a wall shows the rigid wall
 }
 
 // A particle pressed onto the water from the air (the spray root's particle closing on the
-// wedge, docs/method.md "The consistent scheme") passes from the surface (P = 0) into the PPE.
+// wedge, docs/method.md "The rows' blend by asymmetry") passes from the surface (P = 0) into the PPE.
 // Its row's share theta of its own value must not jump there. With the blend by n alone it
 // does: the |F| test is made only below n = surface_beta n0, so a one-sided particle pressed
 // above that density leaves the surface with theta 1 in one step. The asymmetry band makes the
@@ -270,20 +270,21 @@ TEST_CASE("row blend: a particle's share of its row's pressure is continuous fro
   s.owned = s.size();
   const std::size_t probe = s.size() - 1;
   const SurfaceCriteria crit;
-  auto share = [&](double width, double &n_ratio) {
-    const auto rest = testutil::detectAtRest(s, dp);
+  auto settings = [&](double width) {  // the blend by n, and by |F| over the band width
     ProjectionSettings set;
     set.blend_low = crit.beta_low, set.blend_high = crit.beta;
     set.blend_alpha = crit.alpha, set.blend_alpha_width = width;
-    n_ratio = s.n[probe] / rest.c.n0;
-    if (s.surface[probe]) return 0.0;
-    return rowBlend(set, n_ratio, asymmetry(s, rest.nb, probe, rest.c) / rest.c.f0);
+    return set;
   };
+  const ProjectionSettings n_only = settings(0.0), band = settings(0.2);
   // From 2.5 dp above the top row down into it, in steps of 0.005 dp.
-  double jump_n_only = 0, jump_band = 0, prev_n_only = -1, prev_band = -1, n_max = 0, n_ratio = 0;
+  double jump_n_only = 0, jump_band = 0, prev_n_only = -1, prev_band = -1, n_max = 0;
   for (int k = 0; k <= 500; ++k) {
     s.y[probe] = top + (2.5 - 0.005 * k) * dp;
-    const double a = share(0.0, n_ratio), b = share(0.2, n_ratio);
+    const auto rest = testutil::detectAtRest(s, dp);
+    const double n_ratio = s.n[probe] / rest.c.n0, asym = asymmetry(s, rest.nb, probe, rest.c) / rest.c.f0;
+    const bool surface = s.surface[probe];  // P = 0: no row
+    const double a = surface ? 0.0 : rowBlend(n_only, n_ratio, asym), b = surface ? 0.0 : rowBlend(band, n_ratio, asym);
     n_max = std::max(n_max, n_ratio);
     if (prev_n_only >= 0) {
       jump_n_only = std::max(jump_n_only, std::fabs(a - prev_n_only));
@@ -295,8 +296,6 @@ TEST_CASE("row blend: a particle's share of its row's pressure is continuous fro
   // flag (all but its outer layer) keeps theta 1; the second row's |F| is 0.03 |F|^0.
   s.y[probe] = top + 10 * dp;
   const auto rest = testutil::detectAtRest(s, dp);
-  ProjectionSettings band;
-  band.blend_low = crit.beta_low, band.blend_high = crit.beta, band.blend_alpha = crit.alpha, band.blend_alpha_width = 0.2;
   int whole = 0;
   for (std::size_t i = 0; i < probe; ++i) {
     if (s.surface[i]) continue;

@@ -12,13 +12,15 @@ the tank changes F by the ratio
 
     r(c) = (dm/dc in the tank) / (dm/dc in unbounded water),  unbounded: m = rho pi c^2 / 2.
 
-That is the tank's effect on the added mass alone: the small change it also makes to the
-wetted width c(t) through Wagner's condition is left out. The coefficient's change is the
+That is the tank's effect on the added mass alone: what it also does to the wetted width
+c(t) through Wagner's condition is left out (the measured effects are about twice this
+estimate, docs/validation.md "The tank"). The coefficient's change is the
 mean of r - 1 over the coefficient's window, at Wagner's c = pi V t / (2 tan b).
 
 phi comes from a five-point finite-difference solve on a grid graded towards the plate's
 edge and the water line (the same near the plate for every tank, so that its error cancels
-in r); unbounded water is a tank 400 c wide and 200 c deep (its effect on r is below 1e-4).
+in r); unbounded water is a tank 400 c wide and 200 c deep (one four times larger moves r by
+2e-5 at c = 0.311 m).
 --check prints m in that tank against pi c^2 / 2.
 
   /usr/bin/python3 tools/tank_effect.py --tanks 3:1 6:2 12:4 24:8 --deadrise 30 45 60
@@ -53,11 +55,11 @@ def grid(half_width, depth, h0=0.004, q=1.06, hmax=1e9):
     return x, y
 
 
-def second_difference(z, top_flux=False):
-    """The 1D second difference on nodes z with mirrored ends (dphi/dn = 0); top_flux: the last
-    node's row is the one-sided form whose ghost carries a given dphi/dz (added to the source)."""
+def second_difference(z):
+    """The 1D second difference on nodes z with mirrored ends (dphi/dn = 0 through a ghost node;
+    a given flux at an end then only adds to the source)."""
     n, h = len(z), np.diff(z)
-    lo, di, up = np.zeros(n), np.zeros(n), np.zeros(n)
+    lo, up = np.zeros(n), np.zeros(n)
     lo[1:-1] = 2 / (h[:-1] * (h[:-1] + h[1:]))
     up[1:-1] = 2 / (h[1:] * (h[:-1] + h[1:]))
     up[0] = 2 / h[0] ** 2
