@@ -1,6 +1,8 @@
 // Case files and command-line options. A case file holds "key value" lines (# starts a
 // comment); each key is the name of a command-line option without its dash, and the
-// command line always wins.
+// command line always wins. Each option's row (its field, help and range) is in
+// option_table.cpp; this file loads the case, reads the rows, and runs the checks.
+#include "mpswedge/option_table.hpp"
 #include "mpswedge/params.hpp"
 
 #include <algorithm>
@@ -66,6 +68,11 @@ std::string availableCases() {
   std::string out;
   for (const auto &n : names) out += (out.empty() ? "" : ", ") + n;
   return out.empty() ? "(none found in " + casesDir() + ")" : out;
+}
+
+std::string caseFileOrigin(const std::string &key) {
+  const auto it = g_case_keys.find(key);
+  return it != g_case_keys.end() ? " (in case file " + it->second + ")" : "";
 }
 
 namespace {
@@ -162,37 +169,6 @@ double Params::tSeparation() const {
   return wedgeHalfBreadth() / (k * velocity);
 }
 
-namespace {
-// The names of each enum's values, in the order of the values, then the layout that
-// PetscOptionsEnum wants (enum name, prefix, NULL): one list serves the options and the names.
-const char *const kScenes[] = {"wedge", "hydrostatic", "dambreak", "immersed", "SceneType", "", NULL};
-const char *const kPlacements[] = {"lattice", "conforming", "Placement", "", NULL};
-const char *const kWallRows[] = {"poisson", "neumann", "WallPressure", "", NULL};
-const char *const kGradients[] = {"sum", "min", "diff", "corrected", "GradientForm", "", NULL};
-const char *const kDivergences[] = {"standard", "density_rate", "SourceDivergence", "", NULL};
-const char *const kShiftScales[] = {"fixed", "velocity", "ShiftScale", "", NULL};
-const char *const kSchemes[] = {"paper", "consistent", "Scheme", "", NULL};
-const char *const kConsistentOperators[] = {"laplacian", "product", "ConsistentOperator", "", NULL};
-const char *const kConsistentWeights[] = {"mps", "kernel", "quadratic", "ConsistentWeight", "", NULL};
-const char *const kCollisionModes[] = {"velocity", "position", "CollisionMode", "", NULL};
-const char *const kWallVelocities[] = {"rigid", "slip", "normal", "WallVelocity", "", NULL};
-const char *const kMotions[] = {"prescribed", "table", "free", "MotionKind", "", NULL};
-const char *const kBodies[] = {"wedge", "cylinder", "points", "BodyShape", "", NULL};
-}  // namespace
-
-const char *sceneName(SceneType s) { return kScenes[static_cast<int>(s)]; }
-const char *placementName(Placement p) { return kPlacements[static_cast<int>(p)]; }
-const char *wallPressureName(WallPressure w) { return kWallRows[static_cast<int>(w)]; }
-const char *gradientName(GradientForm f) { return kGradients[static_cast<int>(f)]; }
-const char *divergenceName(SourceDivergence d) { return kDivergences[static_cast<int>(d)]; }
-const char *shiftScaleName(ShiftScale s) { return kShiftScales[static_cast<int>(s)]; }
-const char *schemeName(Scheme s) { return kSchemes[static_cast<int>(s)]; }
-const char *consistentOperatorName(ConsistentOperator o) { return kConsistentOperators[static_cast<int>(o)]; }
-const char *consistentWeightName(ConsistentWeight w) { return kConsistentWeights[static_cast<int>(w)]; }
-const char *collisionModeName(CollisionMode m) { return kCollisionModes[static_cast<int>(m)]; }
-const char *wallVelocityName(WallVelocity w) { return kWallVelocities[static_cast<int>(w)]; }
-const char *motionName(MotionKind m) { return kMotions[static_cast<int>(m)]; }
-const char *bodyShapeName(BodyShape b) { return kBodies[static_cast<int>(b)]; }
 
 namespace {
 // inf, nan, infinity with any sign or case: what strtod (and so PETSc) reads as non-finite.
@@ -215,31 +191,10 @@ PetscErrorCode refuseNonFinite(MPI_Comm comm) {
   std::string prev, tok;
   while (in >> tok) {
     if (nonFiniteText(tok) && prev.size() > 1 && prev[0] == '-') {
-      const auto it = g_case_keys.find(prev.substr(1));
-      const std::string where = it != g_case_keys.end() ? " (in case file " + it->second + ")" : "";
-      SETERRQ(comm, PETSC_ERR_USER_INPUT, "%s %s%s: must be a finite number", prev.c_str(), tok.c_str(), where.c_str());
+      SETERRQ(comm, PETSC_ERR_USER_INPUT, "%s %s%s: must be a finite number", prev.c_str(), tok.c_str(),
+              caseFileOrigin(prev.substr(1)).c_str());
     }
     prev = tok;
-  }
-  PetscFunctionReturn(PETSC_SUCCESS);
-}
-
-// A logical option's value, checked before PetscOptionsBool reads it: PETSc's own refusal
-// ("Unknown logical value") names neither the option nor the case file it came from.
-PetscErrorCode refuseNonLogical(MPI_Comm comm, const char *name) {
-  char value[256] = "";
-  PetscBool set = PETSC_FALSE;
-  PetscFunctionBeginUser;
-  PetscCall(PetscOptionsGetString(NULL, NULL, name, value, sizeof(value), &set));
-  std::string t;
-  for (const char *c = value; *c; ++c) t += static_cast<char>(std::tolower(static_cast<unsigned char>(*c)));
-  const bool logical = t.empty() || t == "1" || t == "0" || t == "true" || t == "false" || t == "yes" || t == "no" ||
-                       t == "on" || t == "off";  // as PETSc's PetscOptionsStringToBool; none: true
-  if (set && !logical) {
-    const auto it = g_case_keys.find(name + 1);
-    const std::string where = it != g_case_keys.end() ? " (in case file " + it->second + ")" : "";
-    SETERRQ(comm, PETSC_ERR_USER_INPUT, "%s %s%s: not a logical value; allowed: true, false, yes, no, on, off, 1, 0",
-            name, value, where.c_str());
   }
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -250,182 +205,11 @@ bool parseNumber(const char *text, double &v) {
   return end != text && *end == 0 && std::isfinite(v);
 }
 
-// What PETSc reads into locals before it lands in Params: -output_dir (its default depends on
-// the case), -case (for -help), -dt and -t_end as text (a number or auto).
-struct OptionText {
-  char outdir[PETSC_MAX_PATH_LEN] = "", case_name[PETSC_MAX_PATH_LEN] = "";
-  char dt_text[64] = "", t_end_text[64] = "";
-  PetscBool relaxation_given = PETSC_FALSE;  // -consistent_relaxation_time given
-};
-
-// An enum option, read through a PetscEnum straight into its field of Params.
-template <class E>
-PetscErrorCode choice(PetscOptionItems *PetscOptionsObject, const char *name, const char *help, const char *const *list,
-                      E &v) {
-  PetscEnum e = static_cast<PetscEnum>(v);
-  PetscFunctionBeginUser;
-  PetscCall(PetscOptionsEnum(name, help, "", list, e, &e, NULL));
-  v = static_cast<E>(e);
-  PetscFunctionReturn(PETSC_SUCCESS);
-}
-
-// A path option, read into its field of Params.
-PetscErrorCode text(PetscOptionItems *PetscOptionsObject, const char *name, const char *help, std::string &v) {
-  char buf[PETSC_MAX_PATH_LEN];
-  PetscFunctionBeginUser;
-  std::snprintf(buf, sizeof(buf), "%s", v.c_str());
-  PetscCall(PetscOptionsString(name, help, "", buf, buf, sizeof(buf), NULL));
-  v = buf;
-  PetscFunctionReturn(PETSC_SUCCESS);
-}
-
-// A logical option, refused unless its value is one PETSc reads as a logical.
-PetscErrorCode logical(PetscOptionItems *PetscOptionsObject, MPI_Comm comm, const char *name, const char *help,
-                       PetscBool &v) {
-  PetscFunctionBeginUser;
-  PetscCall(refuseNonLogical(comm, name));
-  PetscCall(PetscOptionsBool(name, help, "", v, &v, NULL));
-  PetscFunctionReturn(PETSC_SUCCESS);
-}
-
-// Registers the scene: tank, water, resolution, physics (in -help in this order).
-PetscErrorCode registerSceneOptions(PetscOptionItems *PetscOptionsObject, Params &p, OptionText &t) {
-  PetscFunctionBeginUser;
-  const std::string case_help = "case: a name in cases/ (" + availableCases() + ") or a path to a case file";
-  PetscCall(PetscOptionsString("-case", case_help.c_str(), "",
-                               t.case_name, t.case_name, sizeof(t.case_name), NULL));
-  PetscCall(choice(PetscOptionsObject, "-scene", "scene to build", kScenes, p.scene));
-  PetscCall(PetscOptionsReal("-tank_length", "tank inner length (m), > 0", "", p.tank_length, &p.tank_length, NULL));
-  PetscCall(PetscOptionsReal("-tank_height", "tank wall height (m), > 0", "", p.tank_height, &p.tank_height, NULL));
-  PetscCall(PetscOptionsReal("-water_depth", "still water depth (m), in (0, tank_height]", "", p.water_depth, &p.water_depth, NULL));
-  PetscCall(PetscOptionsReal("-water_length", "water block length from the left wall (m); 0: whole tank", "", p.water_length, &p.water_length, NULL));
-  PetscCall(PetscOptionsInt("-dummy_layers", "layers of dummy particles behind each wall, >= 2", "", p.dummy_layers, &p.dummy_layers, NULL));
-  PetscCall(PetscOptionsReal("-dp", "particle spacing l0 (m), > 0", "", p.dp, &p.dp, NULL));
-  {
-    // Numbers or "auto": read as strings, checked below.
-    std::snprintf(t.dt_text, sizeof(t.dt_text), "%g", p.dt);
-    std::snprintf(t.t_end_text, sizeof(t.t_end_text), "%g", p.t_end);
-    PetscCall(PetscOptionsString("-dt", "time step (s), 0 < dt <= stability bound; auto: 0.8 of the bound; not given while -dp is: the case's dt times dp / (the case's dp)", "", t.dt_text, t.dt_text, sizeof(t.dt_text), NULL));
-    PetscCall(PetscOptionsString("-t_end", "physical time to simulate (s), > 0; auto (wedges): 1.2 t_sep", "", t.t_end_text, t.t_end_text, sizeof(t.t_end_text), NULL));
-  }
-  PetscCall(PetscOptionsReal("-initial_jitter", "random displacement of the water particles at t = 0 (units of dp), in [0, 0.25]", "", p.initial_jitter, &p.initial_jitter, NULL));
-  PetscCall(PetscOptionsInt("-initial_relax", "shifting iterations that relax the water particles at t = 0 to a uniform arrangement, in [0, 10000]; 0: none", "", p.initial_relax, &p.initial_relax, NULL));
-  PetscCall(PetscOptionsReal("-re_density", "kernel radius for number density and gradient (units of dp), in [1.5, 4]", "", p.re_density, &p.re_density, NULL));
-  PetscCall(PetscOptionsReal("-re_laplacian", "kernel radius for the Laplacian (units of dp), in [re_density, 6]", "", p.re_laplacian, &p.re_laplacian, NULL));
-  PetscCall(PetscOptionsReal("-rho", "water density (kg/m^3), > 0", "", p.rho, &p.rho, NULL));
-  PetscCall(PetscOptionsReal("-nu", "kinematic viscosity (m^2/s), >= 0", "", p.nu, &p.nu, NULL));
-  PetscCall(PetscOptionsReal("-gravity", "gravitational acceleration (m/s^2), >= 0", "", p.gravity, &p.gravity, NULL));
-  PetscFunctionReturn(PETSC_SUCCESS);
-}
-
-// Registers the body and its motion (in -help in this order).
-PetscErrorCode registerBodyOptions(PetscOptionItems *PetscOptionsObject, MPI_Comm comm, Params &p) {
-  PetscFunctionBeginUser;
-  PetscCall(PetscOptionsReal("-velocity", "entry speed V (m/s, downwards), > 0: the prescribed speed, the initial one in free fall, and the speed of C = F/(rho V^3 t) and t_sep", "", p.velocity, &p.velocity, NULL));
-  PetscCall(choice(PetscOptionsObject, "-body", "the body's outline: wedge (-deadrise, -wedge_breadth or -wedge_height, -side_height), cylinder (-radius) or points (-body_points)", kBodies, p.body));
-  PetscCall(PetscOptionsReal("-side_height", "-body wedge: vertical sides above the knuckles (m), >= 0; 0: the plain wedge", "", p.side_height, &p.side_height, NULL));
-  PetscCall(PetscOptionsReal("-radius", "-body cylinder: radius (m), > 0; its lowest point at the water line", "", p.radius, &p.radius, NULL));
-  PetscCall(text(PetscOptionsObject, "-body_points", "-body points: a file of 'x y' rows (m, relative to the reference point at the water line), closed by repeating the first", p.body_points));
-  PetscCall(PetscOptionsReal("-heel", "heel angle of the body (deg, counterclockwise about its reference point), in (-90, 90)", "", p.heel, &p.heel, NULL));
-  PetscCall(text(PetscOptionsObject, "-probes", "pressure gauges on the body: a file of 'x y length' rows (m: a point on the outline at t = 0 and the gauge length); their mean pressures per step in probes.csv", p.probes));
-  PetscCall(choice(PetscOptionsObject, "-motion", "how the body moves: prescribed (-velocity down, -velocity_x), table (-velocity_table) or free (free fall of -body_mass from that velocity)", kMotions, p.motion));
-  PetscCall(PetscOptionsReal("-velocity_x", "horizontal velocity of the body (m/s), prescribed or initial; finite", "", p.velocity_x, &p.velocity_x, NULL));
-  PetscCall(text(PetscOptionsObject, "-velocity_table", "-motion table: a file of rows 't vx vy' (s, m/s), t increasing, interpolated linearly", p.velocity_table));
-  PetscCall(PetscOptionsReal("-body_mass", "-motion free: the body's mass per metre of span (kg/m), > 0", "", p.body_mass, &p.body_mass, NULL));
-  PetscCall(PetscOptionsReal("-body_inertia", "-motion free: the body's moment of inertia about its reference point, taken as its centre of mass (kg m^2 per metre), >= 0; > 0: 3 degrees of freedom (x, y, rotation), 0: vertical only", "", p.body_inertia, &p.body_inertia, NULL));
-  PetscCall(logical(PetscOptionsObject, comm, "-body_added_mass", "-motion free: put Wagner's added mass rho pi c^2/2 of the wetted half-width c on both sides of the body's equation, which keeps a light body stable (docs/method.md, Free fall)", p.body_added_mass));
-  PetscCall(PetscOptionsReal("-deadrise", "wedge deadrise angle (deg), in [5, 80]", "", p.deadrise, &p.deadrise, NULL));
-  PetscCall(PetscOptionsReal("-wedge_breadth", "wedge breadth B (m); give this or -wedge_height", "", p.wedge_breadth, &p.wedge_breadth, NULL));
-  PetscCall(PetscOptionsReal("-wedge_height", "wedge height H (m); give this or -wedge_breadth", "", p.wedge_height, &p.wedge_height, NULL));
-  PetscCall(PetscOptionsReal("-wedge_x", "keel x position (m); < 0: tank centre", "", p.wedge_x, &p.wedge_x, NULL));
-  PetscCall(PetscOptionsReal("-wedge_depth", "-scene immersed: the keel's depth below the still water line (m), in [2 dp, wedge height - 2 dp]; the wedge is held at rest", "", p.wedge_depth, &p.wedge_depth, NULL));
-  PetscCall(choice(PetscOptionsObject, "-placement", "wedge particle placement", kPlacements, p.placement));
-  PetscFunctionReturn(PETSC_SUCCESS);
-}
-
-// Registers the pressure scheme (in -help in this order).
-PetscErrorCode registerSchemeOptions(PetscOptionItems *PetscOptionsObject, MPI_Comm comm, Params &p, OptionText &t) {
-  PetscFunctionBeginUser;
-  PetscCall(choice(PetscOptionsObject, "-scheme", "pressure scheme: paper (the paper's MPS) or consistent (corrected gradient and divergence of one weight, docs/method.md)", kSchemes, p.scheme));
-  PetscCall(choice(PetscOptionsObject, "-consistent_operator", "-scheme consistent: PPE operator, laplacian (compact, radius re_density) or product (D G, an exact projection)", kConsistentOperators, p.consistent_operator));
-  PetscCall(choice(PetscOptionsObject, "-consistent_weight", "-scheme consistent: pair weight of the gradient and divergence, mps (W/r^2), kernel (W) or quadratic ((1 - r/re)^2)", kConsistentWeights, p.consistent_weight));
-  PetscCall(PetscOptionsReal("-consistent_stabilisation", "-consistent_operator product: weight of the compact Laplacian added to D G, in (0, 100]", "", p.consistent_stabilisation, &p.consistent_stabilisation, NULL));
-  PetscCall(PetscOptionsReal("-consistent_relaxation_time", "-scheme consistent: time (s) over which the source removes the divergence the last correction left and the density deviation, >= dt; 0: one step (the divergence made in a step is always removed at once); not given: the case's step at this dp and velocity when -dt is below it, else one step", "", p.consistent_relaxation_time, &p.consistent_relaxation_time, &t.relaxation_given));
-  PetscCall(PetscOptionsReal("-consistent_shift_gain", "-scheme consistent: largest gain of the shift on any lattice mode, in [0, 2) (1: none overshoots from one step to the next; 0: no limit); the velocity form's |u| dt is limited to keep it", "", p.consistent_shift_gain, &p.consistent_shift_gain, NULL));
-  PetscCall(choice(PetscOptionsObject, "-consistent_wall_velocity", "-scheme consistent: the velocity a wall neighbour shows the divergence, rigid (its own), slip (its own normal one and the mean of the water's within re along it) or normal (each pair's relative velocity along the wall's normal only)", kWallVelocities, p.consistent_wall_velocity));
-  PetscCall(logical(PetscOptionsObject, comm, "-consistent_surface_blend", "-scheme consistent: PPE rows (fluid and wall) blend into P = 0 as n/n0 falls from surface_beta to surface_beta_low", p.consistent_surface_blend));
-  PetscCall(PetscOptionsReal("-consistent_asymmetry_blend", "-scheme consistent, with -consistent_surface_blend: width in |F|/|F|^0 of the band below surface_alpha over which a PPE row also blends into P = 0 as its asymmetry |F| rises, at any n, in [0, surface_alpha]; 0: by n alone", "", p.consistent_asymmetry_blend, &p.consistent_asymmetry_blend, NULL));
-  PetscCall(PetscOptionsReal("-consistent_density_radius", "-scheme consistent: radius (units of dp) of the Wendland C2 kernel whose sum, self included, is the density the source's density term measures, 0 or in [re_density, re_laplacian]; 0: the MPS number density at re_density", "", p.consistent_density_radius, &p.consistent_density_radius, NULL));
-  PetscCall(choice(PetscOptionsObject, "-consistent_collisions", "-scheme consistent: collisions by velocity (restitution kick, the paper's) or position (pair moved apart, velocities kept)", kCollisionModes, p.consistent_collisions));
-  PetscFunctionReturn(PETSC_SUCCESS);
-}
-
-// Registers the PPE, the free surface and collisions (in -help in this order).
-PetscErrorCode registerPressureOptions(PetscOptionItems *PetscOptionsObject, MPI_Comm comm, Params &p) {
-  PetscFunctionBeginUser;
-  PetscCall(choice(PetscOptionsObject, "-ppe_divergence", "divergence in the PPE source: standard (MPS operator) or density_rate (from Dn/Dt, Khayyer & Gotoh 2009)", kDivergences, p.ppe_divergence));
-  PetscCall(PetscOptionsReal("-ppe_gamma", "weight of the number-density source in the PPE, in [0, 1]", "", p.ppe_gamma, &p.ppe_gamma, NULL));
-  PetscCall(PetscOptionsReal("-ppe_gamma_dt", "time step (s) at which -ppe_gamma holds, >= 0: at another dt the density weight is ppe_gamma (dt / ppe_gamma_dt)^2, its stiffness gamma rho/dt^2 fixed, for refining dt alone; 0: ppe_gamma at every dt", "", p.ppe_gamma_dt, &p.ppe_gamma_dt, NULL));
-  PetscCall(PetscOptionsReal("-ppe_pmat_radius", "build the PPE preconditioner from the Laplacian of this radius (units of dp), 0 or in [re_density, re_laplacian]; 0: from the operator", "", p.ppe_pmat_radius, &p.ppe_pmat_radius, NULL));
-  PetscCall(PetscOptionsInt("-ppe_pc_lag", "build the PPE preconditioner every this many steps, >= 1 (1: every step; more: fixed numbering, surface rows held as identity rows, rebuilt early when particles change rank)", "", p.ppe_pc_lag, &p.ppe_pc_lag, NULL));
-  PetscCall(choice(PetscOptionsObject, "-wall_pressure", "wall-particle rows of the PPE: poisson (mixed source, as the fluid) or neumann (dP/dn = rho g.n)", kWallRows, p.wall_pressure));
-  PetscCall(choice(PetscOptionsObject, "-pressure_gradient", "pressure gradient: sum (P_j + P_i, paper eq. 4), min (P_j - P_min), diff (P_j - P_i) or corrected (P_j - P_i, corrective matrix)", kGradients, p.pressure_gradient));
-  PetscCall(PetscOptionsReal("-surface_alpha", "surface threshold on |F| in units of |F|^0, in (0, 2]", "", p.surface_alpha, &p.surface_alpha, NULL));
-  PetscCall(PetscOptionsReal("-surface_beta", "n/n0 below which the |F| test applies, in (0, 1]", "", p.surface_beta, &p.surface_beta, NULL));
-  PetscCall(PetscOptionsReal("-surface_beta_low", "n/n0 below which a particle is surface outright, in (0, surface_beta]", "", p.surface_beta_low, &p.surface_beta_low, NULL));
-  PetscCall(logical(PetscOptionsObject, comm, "-clamp_negative_pressure", "set negative pressures to zero after the solve", p.clamp_negative_pressure));
-  PetscCall(PetscOptionsReal("-collision_distance", "collision model distance (units of dp), in [0, 1); 0: off", "", p.collision_distance, &p.collision_distance, NULL));
-  PetscCall(PetscOptionsReal("-collision_restitution", "collision restitution coefficient, in [0, 1]", "", p.collision_restitution, &p.collision_restitution, NULL));
-  PetscFunctionReturn(PETSC_SUCCESS);
-}
-
-// Registers particle shifting and the time step bound (in -help in this order).
-PetscErrorCode registerShiftOptions(PetscOptionItems *PetscOptionsObject, MPI_Comm comm, Params &p) {
-  PetscFunctionBeginUser;
-  PetscCall(choice(PetscOptionsObject, "-shift_scale", "particle shifting per step: fixed (A dp^2 grad C) or velocity (A dp |u| dt grad C, Skillen et al. 2013)", kShiftScales, p.shift_scale));
-  // Without -shift_coefficient the form chosen sets A, so -shift_scale fixed alone is
-  // the fixed form at its own default; -help then shows the default of that form.
-  {
-    PetscBool given;
-    PetscCall(PetscOptionsHasName(NULL, NULL, "-shift_coefficient", &given));
-    if (!given)
-      p.shift_coefficient = p.shift_scale == ShiftScale::Fixed ? Params::kShiftFixedDefault
-                                                                                      : Params::kShiftVelocityDefault;
-  }
-  PetscCall(PetscOptionsReal("-shift_coefficient", "particle shifting: A in dr = -A dp^2 grad C (-shift_scale fixed; default 0.2), in [0, 1], or in dr = -A dp |u| dt grad C (velocity; default 5), in [0, 10]; 0: off", "", p.shift_coefficient, &p.shift_coefficient, NULL));
-  PetscCall(logical(PetscOptionsObject, comm, "-shift_velocity", "correct the velocity of a shifted particle to its new position, u += (dr.grad) u", p.shift_velocity));
-  PetscCall(PetscOptionsReal("-shift_max", "largest shift per step (units of dp), in (0, 0.5]", "", p.shift_max, &p.shift_max, NULL));
-  PetscCall(PetscOptionsReal("-cfl_max", "Courant number bound for -dt, in (0, 1]", "", p.cfl_max, &p.cfl_max, NULL));
-  PetscFunctionReturn(PETSC_SUCCESS);
-}
-
-// Registers the force window, output, restart and diagnostics (in -help in this order).
-PetscErrorCode registerRunOptions(PetscOptionItems *PetscOptionsObject, MPI_Comm comm, Params &p, OptionText &t) {
-  PetscFunctionBeginUser;
-  PetscCall(PetscOptionsReal("-window_start", "start of the force fit window (units of t_sep), in [0, window_end)", "", p.window_start, &p.window_start, NULL));
-  PetscCall(PetscOptionsReal("-window_end", "end of the force fit window (units of t_sep), in (window_start, 1.5]", "", p.window_end, &p.window_end, NULL));
-  PetscCall(PetscOptionsString("-output_dir", "output directory (default out/<case>)", "", t.outdir, t.outdir, sizeof(t.outdir), NULL));
-  PetscCall(PetscOptionsReal("-memory_limit", "memory the run may use on each node (GB), >= 0; 0: 0.9 of the node's available memory (or its cgroup's limit); checked against the scene's estimate before anything is built", "", p.memory_limit_gb, &p.memory_limit_gb, NULL));
-  PetscCall(PetscOptionsReal("-spray_limit", "fraction of the particles that may leave the tank over its open top (removed and counted in summary.json) before the run stops as unstable, in [0, 1]", "", p.spray_limit, &p.spray_limit, NULL));
-  PetscCall(logical(PetscOptionsObject, comm, "-overwrite", "replace the outputs of another run found in -output_dir (without it such a folder is refused; the same command run again, or a -restart from the folder's own snapshots, replaces or continues its outputs by itself)", p.overwrite));
-  PetscCall(PetscOptionsReal("-repartition_imbalance", "repartition the cells with METIS when max/mean owned particles exceeds this, >= 1", "", p.repartition_imbalance, &p.repartition_imbalance, NULL));
-  PetscCall(PetscOptionsInt("-progress_interval", "steps between progress lines, >= 0; 0: about 20 per run", "", p.progress_interval, &p.progress_interval, NULL));
-  PetscCall(PetscOptionsReal("-output_interval", "HDF5 snapshot every this many seconds of physical time, >= 0; 0: none", "", p.output_interval, &p.output_interval, NULL));
-  PetscCall(PetscOptionsInt("-output_interval_steps", "HDF5 snapshot every this many steps, >= 0; 0: none", "", p.output_interval_steps, &p.output_interval_steps, NULL));
-  PetscCall(text(PetscOptionsObject, "-restart", "resume from this HDF5 snapshot (any rank count)", p.restart));
-  PetscCall(logical(PetscOptionsObject, comm, "-restart_allow_changes", "let -restart continue with physics options that differ from the snapshot's (they are listed); otherwise such a restart stops", p.restart_allow_changes));
-  PetscCall(PetscOptionsReal("-wall_time_limit", "stop with an HDF5 checkpoint before this wall time (s), >= 0; 0: none", "", p.wall_time_limit, &p.wall_time_limit, NULL));
-  PetscCall(logical(PetscOptionsObject, comm, "-force_attribution", "write attribution.csv: the body's pressure force split by the PPE rows whose sources make it (near the body, interior, blended; divergence and density terms), by an adjoint solve per step (options prefix -attribution_); a diagnostic: a wedge run takes about 4 times as long", p.force_attribution));
-  PetscCall(logical(PetscOptionsObject, comm, "-energy_budget", "sum the fluid's energy change in each phase of the step (prediction, collisions, correction, shifting) over the coefficient window, into summary.json; costs 7 reductions per step", p.energy_budget));
-  PetscCall(logical(PetscOptionsObject, comm, "-particles_csv", "write the final state of every particle to particles.csv", p.particles_csv));
-  PetscFunctionReturn(PETSC_SUCCESS);
-}
-
 // Moves what was read as text into p, and reads -dt and -t_end.
 PetscErrorCode applyText(MPI_Comm comm, Params &p, const OptionText &t) {
   PetscFunctionBeginUser;
   p.output_dir = t.outdir[0] ? t.outdir : "out/" + p.case_name;
-  if (p.water_length <= 0) p.water_length = p.tank_length;
+  if (p.water_length == 0) p.water_length = p.tank_length;  // a negative one is refused with its range
 
   p.dt_auto = std::strcmp(t.dt_text, "auto") == 0;
   p.t_end_auto = std::strcmp(t.t_end_text, "auto") == 0;
@@ -482,12 +266,7 @@ PetscErrorCode processOptions(MPI_Comm comm, Params &p) {
   PetscCall(refuseNonFinite(comm));
   OptionText t;
   PetscOptionsBegin(comm, NULL, "mpswedge: MPS water entry of 2D wedges", "mpswedge");
-  PetscCall(registerSceneOptions(PetscOptionsObject, p, t));
-  PetscCall(registerBodyOptions(PetscOptionsObject, comm, p));
-  PetscCall(registerSchemeOptions(PetscOptionsObject, comm, p, t));
-  PetscCall(registerPressureOptions(PetscOptionsObject, comm, p));
-  PetscCall(registerShiftOptions(PetscOptionsObject, comm, p));
-  PetscCall(registerRunOptions(PetscOptionsObject, comm, p, t));
+  PetscCall(readOptionTable(PetscOptionsObject, comm, p, t));
   PetscOptionsEnd();
   if (help) PetscFunctionReturn(PETSC_SUCCESS);
 
@@ -552,8 +331,7 @@ PetscErrorCode checkUnusedOptions(MPI_Comm comm, PetscBool after_first_solve) {
     // solve. Every other solver option (KSP, PC, BoomerAMG) was read by KSPSetFromOptions
     // in the set-up, so a misspelt one stops the run here, before the output directory is made.
     if (!after_first_solve && isSolveTimeOption(key)) continue;
-    auto it = g_case_keys.find(key);
-    bad += "-" + key + (it != g_case_keys.end() ? " (in case file " + it->second + ")" : "") + " ";
+    bad += "-" + key + caseFileOrigin(key) + " ";
   }
   PetscCall(PetscOptionsLeftRestore(NULL, &n, &names, &values));
   PetscCheck(bad.empty(), comm, PETSC_ERR_USER_INPUT,

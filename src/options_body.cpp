@@ -12,12 +12,8 @@ namespace {
 
 PetscErrorCode checkWedgeSize(MPI_Comm comm, const Params &p) {
   PetscFunctionBeginUser;
-  PetscCheck(p.deadrise >= 5 && p.deadrise <= 80, comm, PETSC_ERR_USER_INPUT,
-             "-deadrise %g: must be in [5, 80] degrees", p.deadrise);
   PetscCheck((p.wedge_breadth > 0) != (p.wedge_height > 0), comm, PETSC_ERR_USER_INPUT,
              "-wedge_breadth %g, -wedge_height %g: give exactly one of them, > 0", p.wedge_breadth, p.wedge_height);
-  PetscCheck(p.side_height >= 0, comm, PETSC_ERR_USER_INPUT, "-side_height %g: must be >= 0 (m; 0: the plain wedge)",
-             p.side_height);
   const double half = p.wedgeHalfBreadth();
   // The breadth first: a wedge wider than the water fits at no wedge_x.
   if (p.wedge_breadth > 0)
@@ -36,8 +32,6 @@ PetscErrorCode checkWedgeSize(MPI_Comm comm, const Params &p) {
 
 PetscErrorCode checkBody(MPI_Comm comm, Params &p) {
   PetscFunctionBeginUser;
-  PetscCheck(p.velocity > 0, comm, PETSC_ERR_USER_INPUT, "-velocity %g: must be > 0", p.velocity);
-  PetscCheck(p.heel > -90 && p.heel < 90, comm, PETSC_ERR_USER_INPUT, "-heel %g: must be in (-90, 90) degrees", p.heel);
   PetscCheck(p.scene == SceneType::Wedge || (p.body == BodyShape::Wedge && p.side_height == 0 && p.heel == 0), comm,
              PETSC_ERR_USER_INPUT, "-scene immersed: only the plain wedge, unheeled (-body wedge, -side_height 0, -heel 0)");
   PetscCheck(p.body == BodyShape::Cylinder || p.radius == 0, comm, PETSC_ERR_USER_INPUT, "-radius %g: only for -body cylinder",

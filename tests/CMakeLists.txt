@@ -3,7 +3,7 @@ find_path(CATCH2_INCLUDE_DIR catch2/catch.hpp REQUIRED)
 add_executable(mpswedge_tests
   main.cpp test_kernel.cpp test_operators.cpp test_surface.cpp test_reference.cpp
   test_scene.cpp test_ppe.cpp test_runs.cpp test_decomposition.cpp test_snapshot.cpp test_shifting.cpp
-  test_balance.cpp test_force_fit.cpp test_projection.cpp test_motion.cpp test_outline.cpp)
+  test_balance.cpp test_force_fit.cpp test_projection.cpp test_motion.cpp test_outline.cpp test_options.cpp)
 target_include_directories(mpswedge_tests PRIVATE ${CATCH2_INCLUDE_DIR})
 target_link_libraries(mpswedge_tests PRIVATE mpswedge_lib)
 
@@ -33,6 +33,7 @@ mpswedge_catch_test(motion "[motion]" 1)
 mpswedge_catch_test(freefall "[freefall]" 1)
 mpswedge_catch_test(probes "[probes]" 1)
 mpswedge_catch_test(outline "[outline]" 1)
+mpswedge_catch_test(options "[options]" 1)
 mpswedge_catch_test(attribution "[attribution]" 2)  # 2 ranks: its sums are reduced
 set_tests_properties(wedge45 hydrostatic consistent PROPERTIES TIMEOUT 1200)
 # The decomposition against one rank, at 1, 2 and 3 ranks (3 oversubscribes 2 cores).
@@ -132,8 +133,8 @@ mpswedge_bad_input(misspelt_option "unknown option\\(s\\): -dpp " -case wedge45 
 # A BoomerAMG option with another preconditioner is unused: reported, not silently dropped.
 mpswedge_bad_input(boomeramg_option_other_pc "unknown option\\(s\\): -ppe_pc_hypre_boomeramg_P_max " -case wedge45 -dp 0.05 -ppe_pc_type jacobi -ppe_pc_hypre_boomeramg_P_max 2)
 mpswedge_bad_input(misspelt_solver_option "unknown option\\(s\\): -ppe_ksp_rtoll " -case wedge45 -dp 0.05 -ppe_ksp_rtoll 1e-6)
-mpswedge_bad_input(dp_zero "-dp 0\\.?: the particle spacing must be > 0" -case wedge45 -dp 0)
-mpswedge_bad_input(dp_negative "-dp -0\\.01: the particle spacing must be > 0" -case wedge45 -dp -0.01)
+mpswedge_bad_input(dp_zero "-dp 0\\.?: must be > 0" -case wedge45 -dp 0)
+mpswedge_bad_input(dp_negative "-dp -0\\.01: must be > 0" -case wedge45 -dp -0.01)
 mpswedge_bad_input(wedge_off_water "-wedge_x 2.9: .*must lie over the water, allowed wedge_x in" -case wedge45 -wedge_x 2.9)
 mpswedge_bad_input(dt_unstable "-dt 0.01: unstable; allowed 0 < dt <= " -case wedge45 -dp 0.02 -dt 0.01)
 mpswedge_bad_input(both_sizes "give exactly one of them" -case wedge45 -wedge_breadth 0.5 -wedge_height 0.2)
@@ -148,8 +149,8 @@ mpswedge_bad_input(gamma_dt_negative "-ppe_gamma_dt -1\\.?: must be >= 0" -case 
 mpswedge_bad_input(relaxation_below_dt "-consistent_relaxation_time 0.0001: must be 0 \\(one step\\) or >= dt = 0.0002 s" -case wedge45 -scheme consistent -consistent_relaxation_time 0.0001)
 mpswedge_bad_input(relaxation_with_gamma_dt "-ppe_gamma_dt 0.0004 with -consistent_relaxation_time 0.0004: give one" -case wedge45 -scheme consistent -consistent_relaxation_time 0.0004 -ppe_gamma_dt 0.0004)
 mpswedge_bad_input(shift_gain_range "-consistent_shift_gain 2\\.?: must be in \\[0, 2\\)" -case wedge45 -scheme consistent -consistent_shift_gain 2)
-mpswedge_bad_input(asymmetry_blend_range "-consistent_asymmetry_blend 1\\.?: must be in \\[0, surface_alpha = 0\\.9\\] \\(0: off\\)" -case wedge45 -consistent_asymmetry_blend 1)
-mpswedge_bad_input(density_radius_range "-consistent_density_radius 1\\.?5: must be 0 \\(the MPS number density\\) or in \\[re_density = 2\\.1, re_laplacian = 4\\.?\\]" -case wedge45 -consistent_density_radius 1.5)
+mpswedge_bad_input(asymmetry_blend_range "-consistent_asymmetry_blend 1\\.?: must be in \\[0, surface_alpha = 0\\.9\\] \\(0: off, the blend by n alone\\)" -case wedge45 -consistent_asymmetry_blend 1)
+mpswedge_bad_input(density_radius_range "-consistent_density_radius 1\\.?5: must be 0 \\(the MPS number density at re_density\\) or in \\[re_density = 2\\.1, re_laplacian = 4\\.?\\]" -case wedge45 -consistent_density_radius 1.5)
 mpswedge_bad_input(gamma_dt_too_small "-ppe_gamma_dt 1e-05: the density weight .* exceeds 1 at dt 0.0002 s; allowed ppe_gamma_dt >= dt sqrt\\(ppe_gamma\\) = 2e-05 s" -case wedge45 -ppe_gamma_dt 0.00001)
 mpswedge_bad_input(attribution_without_body "-force_attribution with -scene hydrostatic: there is no body" -case hydrostatic -force_attribution)
 mpswedge_bad_input(attribution_with_restart "-force_attribution with -restart: not supported" -case wedge45 -force_attribution -restart nosuchfile.h5)

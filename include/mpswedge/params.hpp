@@ -229,7 +229,8 @@ PetscErrorCode processOptions(MPI_Comm comm, Params &p);
 // body_half_breadth and body_top. Collective.
 PetscErrorCode checkBody(MPI_Comm comm, Params &p);
 // The rest of processOptions' checks, in the order it calls them (src/options_check.cpp): each
-// option against its range; the body, its motion and the run's length (sets t_end auto); the
+// option against its range (its row in option_table.cpp) and the ranges that depend on
+// another option's choice; the body, its motion and the run's length (sets t_end auto); the
 // time step against its stability bound (sets dt auto); the scheme's options together.
 PetscErrorCode checkRanges(MPI_Comm comm, const Params &p);
 PetscErrorCode checkBodyAndMotion(MPI_Comm comm, Params &p);
