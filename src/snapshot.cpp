@@ -1,6 +1,7 @@
 #include "mpswedge/snapshot.hpp"
 
 #include "mpswedge/hdf5_rows.hpp"
+#include "mpswedge/option_table.hpp"
 #include "mpswedge/output.hpp"
 
 #include <hdf5.h>
@@ -84,64 +85,45 @@ auto bodyAttributes(State &st) {
           {"body_theta", &st.body.theta}, {"body_omega", &st.body.omega}, {"body_load_mz", &st.load.mz}};
 }
 
-// When a parameter joined the snapshot's attributes, which says what a file without it ran
-// with: kFirst, required (its absence stops the restart); kLater, the current default; kWasOff,
-// 0 (it was off then, whatever the default is now). A named one whose default has changed
-// since says what it was then.
-enum Since { kFirst, kLater, kWasOff };
+// A parameter that defines the run, as an attribute of the file's root group: since when
+// snapshots hold it (option_table.hpp, Saved), and for a named one whose default has
+// changed since, what a file without it ran.
 template <class T>
 struct RunParam {
   const char *name;
   T value;
-  Since since;
-  const char *was = nullptr;  // named, kLater: a file without it ran this
+  Saved since;
+  const char *was = nullptr;
 };
 
-// Every parameter that defines the run, as attributes of the file's root group.
+// Every option whose row says it is saved (option_table.cpp), then what the scene derives
+// from the options.
 std::vector<RunParam<double>> numericParams(const Params &p) {
-  return {{"tank_length", p.tank_length, kFirst}, {"tank_height", p.tank_height, kFirst}, {"water_depth", p.water_depth, kFirst},
-          {"water_length", p.water_length, kFirst}, {"wall_layers", double(p.wall_layers), kFirst},
-          {"dummy_layers", double(p.dummy_layers), kFirst}, {"dp", p.dp, kFirst}, {"dt", p.dt, kFirst}, {"t_end", p.t_end, kFirst},
-          {"re_density", p.re_density, kFirst}, {"re_laplacian", p.re_laplacian, kFirst}, {"rho", p.rho, kFirst}, {"nu", p.nu, kFirst},
-          {"gravity", p.gravity, kFirst}, {"velocity", p.velocity, kFirst}, {"deadrise", p.deadrise, kFirst},
-          {"wedge_half_breadth", p.hasWedge() ? p.wedgeHalfBreadth() : 0.0, kFirst},
-          {"wedge_height", p.hasWedge() ? p.wedgeHeightValue() : 0.0, kFirst}, {"wedge_x", p.wedge_x, kFirst},
-          {"t_sep", p.scene == SceneType::Wedge ? p.tSeparation() : 0.0, kFirst}, {"ppe_gamma", p.ppe_gamma, kFirst},
-          {"surface_alpha", p.surface_alpha, kFirst}, {"surface_beta", p.surface_beta, kFirst},
-          {"surface_beta_low", p.surface_beta_low, kFirst},
-          {"clamp_negative_pressure", double(p.clamp_negative_pressure), kFirst},
-          {"collision_distance", p.collision_distance, kFirst}, {"collision_restitution", p.collision_restitution, kFirst},
-          {"shift_coefficient", p.shift_coefficient, kFirst}, {"shift_max", p.shift_max, kFirst},
-          {"shift_velocity", double(p.shift_velocity), kFirst}, {"window_start", p.window_start, kFirst},
-          {"window_end", p.window_end, kFirst}, {"wedge_depth", p.wedge_depth, kLater}, {"ppe_gamma_dt", p.ppe_gamma_dt, kLater},
-          {"consistent_stabilisation", p.consistent_stabilisation, kLater},
-          {"consistent_surface_blend", double(p.consistent_surface_blend), kLater},
-          // files from before -consistent_wall_velocity: 1 for slip, 0 (absent) for rigid walls
-          {"consistent_wall_slip", double(p.consistent_wall_velocity == WallVelocity::Slip), kWasOff},
-          {"consistent_relaxation_time", p.consistent_relaxation_time, kLater},
-          {"consistent_shift_gain", p.consistent_shift_gain, kWasOff},
-          {"consistent_asymmetry_blend", p.consistent_asymmetry_blend, kWasOff},
-          {"consistent_density_radius", p.consistent_density_radius, kWasOff}, {"initial_relax", double(p.initial_relax), kLater},
-          {"velocity_x", p.velocity_x, kLater}, {"body_mass", p.body_mass, kLater}, {"heel", p.heel, kLater},
-          {"side_height", p.side_height, kLater}, {"radius", p.radius, kLater}};
+  std::vector<RunParam<double>> out;
+  for (const OptionRow &r : optionTable()) {
+    if (r.saved == Saved::No) continue;
+    const char *name = r.name + 1;  // without its dash
+    if (r.real) out.push_back({name, p.*r.real, r.saved});
+    if (r.integer) out.push_back({name, double(p.*r.integer), r.saved});
+    if (r.logical) out.push_back({name, double(p.*r.logical), r.saved});
+  }
+  out.push_back({"wall_layers", double(p.wall_layers), Saved::First});
+  out.push_back({"wedge_half_breadth", p.hasWedge() ? p.wedgeHalfBreadth() : 0.0, Saved::First});
+  out.push_back({"wedge_height", p.hasWedge() ? p.wedgeHeightValue() : 0.0, Saved::First});  // H, however given
+  out.push_back({"t_sep", p.scene == SceneType::Wedge ? p.tSeparation() : 0.0, Saved::First});
+  // Files from before -consistent_wall_velocity: 1 for slip, 0 (absent) for rigid walls.
+  out.push_back({"consistent_wall_slip", double(p.consistent_wall_velocity == WallVelocity::Slip), Saved::WasOff});
+  return out;
 }
 
 std::vector<RunParam<std::string>> namedParams(const Params &p) {
-  return {{"scene", sceneName(p.scene), kFirst},
-          {"placement", placementName(p.placement), kFirst},
-          {"wall_pressure", wallPressureName(p.wall_pressure), kFirst},
-          {"pressure_gradient", gradientName(p.pressure_gradient), kFirst},
-          {"ppe_divergence", divergenceName(p.ppe_divergence), kFirst},
-          {"shift_scale", shiftScaleName(p.shift_scale), kFirst},
-          {"scheme", schemeName(p.scheme), kLater, "paper"},
-          {"consistent_operator", consistentOperatorName(p.consistent_operator), kLater},
-          {"consistent_weight", consistentWeightName(p.consistent_weight), kLater},
-          {"consistent_collisions", collisionModeName(p.consistent_collisions), kLater},
-          {"consistent_wall_velocity", wallVelocityName(p.consistent_wall_velocity), kLater, "rigid"},
-          {"motion", motionName(p.motion), kLater},
-          {"body", bodyShapeName(p.body), kLater},
-          {"body_points", p.body_points, kLater},
-          {"velocity_table", p.velocity_table, kLater}};
+  std::vector<RunParam<std::string>> out;
+  for (const OptionRow &r : optionTable()) {
+    if (r.saved == Saved::No) continue;
+    if (r.kind == OptionRow::Choice) out.push_back({r.name + 1, r.list[r.get(p)], r.saved, r.was});
+    if (r.kind == OptionRow::Path) out.push_back({r.name + 1, p.*r.path, r.saved, r.was});
+  }
+  return out;
 }
 
 }  // namespace
@@ -293,8 +275,8 @@ PetscErrorCode readSnapshot(MPI_Comm comm, const std::string &option, const std:
   // A parameter added to version 2 later, missing from an older file, takes the value the
   // table says that file ran with; any other missing one stops the restart.
   for (const auto &q : numericParams(Params{})) {
-    double v = q.since == kWasOff ? 0.0 : q.value;
-    attrs = attrs && (readAttr(file, q.name, v) || q.since != kFirst);
+    double v = q.since == Saved::WasOff ? 0.0 : q.value;
+    attrs = attrs && (readAttr(file, q.name, v) || q.since != Saved::First);
     info.numbers.emplace_back(q.name, v);
   }
   // A file from before -consistent_wall_velocity ran slip walls where its consistent_wall_slip is 1.
@@ -303,7 +285,7 @@ PetscErrorCode readSnapshot(MPI_Comm comm, const std::string &option, const std:
   for (const auto &q : namedParams(Params{})) {
     std::string v;
     if (!readAttr(file, q.name, v)) {
-      attrs = attrs && q.since != kFirst;
+      attrs = attrs && q.since != Saved::First;
       v = std::string(q.name) == "consistent_wall_velocity" && older_slip ? "slip" : q.was ? q.was : q.value;
     }
     info.names.emplace_back(q.name, v);

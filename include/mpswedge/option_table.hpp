@@ -49,6 +49,13 @@ Range atLeast(Bound lo);  // >= lo
 Range in(Bound lo, Bound hi);
 Range orZero(const char *meaning, Range r);
 
+// How a run's snapshots record an option (snapshot.cpp): as a root attribute of its name,
+// which a restart reads back and compares with the run's own value, or not at all (solver,
+// output and diagnostic options). First: in every snapshot, a file without it is refused.
+// Later: added since, a file without it ran the current default (or the row's `was`).
+// WasOff: added since, a file without it ran with it off (0).
+enum class Saved { No, First, Later, WasOff };
+
 // Reads an option that is not one field as read (-case, -dt, -shift_coefficient, ...), with
 // its own help.
 using CustomRead = PetscErrorCode (*)(PetscOptionItems *, MPI_Comm, Params &, OptionText &);
@@ -66,7 +73,9 @@ struct OptionRow {
   const char *const *list;  // Choice: the names, in PetscOptionsEnum's layout
   PetscEnum (*get)(const Params &);
   void (*set)(Params &, PetscEnum);
-  CustomRead read;
+  CustomRead read;   // Custom: reads it; `real`, if set, is the field it is saved from
+  Saved saved;       // in snapshots, and since when
+  const char *was;   // Later, Choice: what a file without it ran, when not today's default
 };
 
 // Every option of mpswedge, in -help order.
