@@ -1,6 +1,7 @@
 // The Simulation's snapshots and restart (the HDF5 format itself is in snapshot.cpp, on hdf5_rows.cpp).
 #include "mpswedge/simulation.hpp"
 
+#include "mpswedge/log_stages.hpp"
 #include "mpswedge/scenes.hpp"
 
 #include <cmath>
@@ -50,8 +51,10 @@ bool Simulation::snapshotDue() const {
 }
 
 PetscErrorCode Simulation::writeSnapshotNow() {
+  ScopedStage stage;
   PetscLogDouble t0, t1;
   PetscFunctionBeginUser;
+  PetscCall(stage.enter(Stage::Output));
   PetscCall(PetscTime(&t0));
   const std::string dir = p_.output_dir + "/snapshots";
   PetscCall(makeOutputDir(comm_, dir));

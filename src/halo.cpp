@@ -1,4 +1,5 @@
 #include "mpswedge/halo.hpp"
+#include "mpswedge/log_stages.hpp"
 
 #include "mpswedge/output.hpp"
 
@@ -190,7 +191,9 @@ PetscErrorCode Halo::dropSprayOverTop(ParticleStore &s) {
 }
 
 PetscErrorCode Halo::migrate(ParticleStore &s, Escape &e, bool allow_repartition) {
+  ScopedStage stage;
   PetscFunctionBeginUser;
+  PetscCall(stage.enter(Stage::Halo));
   s.dropGhosts();
   e = Escape{};
   if (std::isfinite(open_top_)) PetscCall(dropSprayOverTop(s));
@@ -264,7 +267,9 @@ PetscErrorCode Halo::migrate(ParticleStore &s, Escape &e, bool allow_repartition
 }
 
 PetscErrorCode Halo::buildGhosts(ParticleStore &s) {
+  ScopedStage stage;
   PetscFunctionBeginUser;
+  PetscCall(stage.enter(Stage::Halo));
   s.dropGhosts();
   std::vector<Send> sends;
   const double r2 = radius_ * radius_;
@@ -295,7 +300,9 @@ PetscErrorCode Halo::buildGhosts(ParticleStore &s) {
 }
 
 PetscErrorCode Halo::refresh(const ParticleStore &s, std::initializer_list<std::vector<double> *> fields) {
+  ScopedStage stage;
   PetscFunctionBeginUser;
+  PetscCall(stage.enter(Stage::Halo));
   PetscCheck(ghost_sf_, PETSC_COMM_SELF, PETSC_ERR_ORDER, "refresh before buildGhosts");
   for (auto *f : fields) {
     PetscCheck(f->size() == s.size(), PETSC_COMM_SELF, PETSC_ERR_ARG_SIZ, "refresh: field of %zu entries, store %zu",
@@ -310,7 +317,9 @@ PetscErrorCode Halo::refresh(const ParticleStore &s, std::initializer_list<std::
 }
 
 PetscErrorCode Halo::refresh(const ParticleStore &s, std::vector<PetscInt> &field) {
+  ScopedStage stage;
   PetscFunctionBeginUser;
+  PetscCall(stage.enter(Stage::Halo));
   PetscCheck(ghost_sf_, PETSC_COMM_SELF, PETSC_ERR_ORDER, "refresh before buildGhosts");
   field.resize(s.size());
   PetscCall(PetscSFBcastBegin(ghost_sf_, MPIU_INT, field.data(), field.data() + s.owned, MPI_REPLACE));

@@ -1,5 +1,6 @@
 #include "mpswedge/simulation.hpp"
 
+#include "mpswedge/log_stages.hpp"
 #include "mpswedge/motion.hpp"
 #include "mpswedge/operators.hpp"
 #include "mpswedge/reference.hpp"
@@ -18,53 +19,15 @@
 
 namespace mpswedge {
 
-namespace {
-
-// PETSc log stages, one per phase of a step, so -log_view shows where the time goes.
-struct Stages {
-  PetscLogStage setup, halo, neighbours, operators, assembly, solve, output;
-};
-
-PetscErrorCode stages(Stages **out) {
-  static Stages st;
-  static bool registered = false;
-  PetscFunctionBeginUser;
-  if (!registered) {
-    PetscCall(PetscLogStageRegister("Setup", &st.setup));
-    PetscCall(PetscLogStageRegister("Halo exchange", &st.halo));
-    PetscCall(PetscLogStageRegister("Neighbour search", &st.neighbours));
-    PetscCall(PetscLogStageRegister("Operators", &st.operators));
-    PetscCall(PetscLogStageRegister("PPE assembly", &st.assembly));
-    PetscCall(PetscLogStageRegister("PPE solve", &st.solve));
-    PetscCall(PetscLogStageRegister("Output", &st.output));
-    registered = true;
-  }
-  *out = &st;
-  PetscFunctionReturn(PETSC_SUCCESS);
-}
-
-// Runs one phase of a step inside its log stage, so -log_view shows where the time goes.
-template <class Phase>
-PetscErrorCode inStage(PetscLogStage stage, Phase &&phase) {
-  PetscFunctionBeginUser;
-  PetscCall(PetscLogStagePush(stage));
-  PetscCall(phase());
-  PetscCall(PetscLogStagePop());
-  PetscFunctionReturn(PETSC_SUCCESS);
-}
-
-}  // namespace
-
 Simulation::Simulation(MPI_Comm comm) : comm_(comm) {}
 Simulation::~Simulation() = default;
 
 PetscErrorCode Simulation::setup() {
-  Stages *st;
+  ScopedStage stage;
   PetscBool help;
   PetscMPIInt size;
   PetscFunctionBeginUser;
-  PetscCall(stages(&st));
-  PetscCall(PetscLogStagePush(st->setup));
+  PetscCall(stage.enter(Stage::Setup));
   PetscCall(PetscTime(&wall_start_));
   PetscCall(processOptions(comm_, p_));
   PetscCall(ppe_.setup(comm_, p_.wall_pressure, p_.rho, p_.gravity));
@@ -72,7 +35,6 @@ PetscErrorCode Simulation::setup() {
   PetscCall(PetscOptionsHasHelp(NULL, &help));
   if (help) {
     help_only_ = true;
-    PetscCall(PetscLogStagePop());
     PetscFunctionReturn(PETSC_SUCCESS);
   }
   PetscCall(checkUnusedOptions(comm_, PETSC_FALSE));
@@ -147,7 +109,6 @@ PetscErrorCode Simulation::setup() {
   PetscCall(scene_->describe(comm_, p_));
   summary_.memory_startup = peakResidentBytes();
   summary_.memory_startup_shared = sharedResidentBytes();
-  PetscCall(PetscLogStagePop());
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -172,7 +133,9 @@ PetscErrorCode Simulation::exchange() {
 }
 
 PetscErrorCode Simulation::searchNeighbours() {
+  ScopedStage stage;
   PetscFunctionBeginUser;
+  PetscCall(stage.enter(Stage::Neighbours));
   int ok = buildNeighbourList(s_, c_.re_lap, nb_, c_.re_n);
   PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &ok, 1, MPI_INT, MPI_MIN, comm_));
   PetscCheck(ok, comm_, PETSC_ERR_FP,
@@ -183,31 +146,32 @@ PetscErrorCode Simulation::searchNeighbours() {
 
 
 // One semi-implicit MPS step (docs/method.md, "Step").
+// Each phase times itself in its -log_view stage (log_stages.hpp).
 PetscErrorCode Simulation::step() {
-  Stages *st;
   PetscInt its = 0;
   PetscFunctionBeginUser;
-  PetscCall(stages(&st));
   ++step_;
   t_ = step_ * p_.dt;
-  PetscCall(inStage(st->operators, [&] { return predictStep(); }));     // the body's move, u* and x*
-  PetscCall(inStage(st->halo, [&] { return exchange(); }));             // particles to their owners, ghosts
-  PetscCall(inStage(st->neighbours, [&] { return searchNeighbours(); }));
-  s_.rememberListPositions();  // the order the list was built in, for checkpoints
-  PetscCall(inStage(st->operators, [&] { return pressureSource(); }));  // collisions, n*, surface, source
-  PetscCall(inStage(st->assembly, [&] { return assemblePressure(); }));
-  PetscCall(inStage(st->solve, [&] { return solvePressure(its); }));
-  PetscCall(inStage(st->halo, [&] { return halo_.refresh(s_, {&s_.p}); }));
-  PetscCall(inStage(st->operators, [&] { return correctVelocities(); }));  // u = u* - dt/rho G P
-  PetscCall(shiftStep());                                                   // and the ghosts that follow
-  PetscCall(inStage(st->output, [&] { return recordLoads(its); }));
+  PetscCall(predictStep());       // the body's move, u* and x*
+  PetscCall(exchange());          // particles to their owners, ghosts
+  PetscCall(searchNeighbours());
+  s_.rememberListPositions();     // the order the list was built in, for checkpoints
+  PetscCall(pressureSource());    // collisions, n*, surface, source
+  PetscCall(assemblePressure());
+  PetscCall(solvePressure(its));
+  PetscCall(halo_.refresh(s_, {&s_.p}));
+  PetscCall(correctVelocities());  // u = u* - dt/rho G P
+  PetscCall(shiftStep());          // and the ghosts that follow
+  PetscCall(recordLoads(its));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
 // The body's move over the step, from its motion and the load at the step's start; then the
 // explicit part (viscosity, gravity) and the move of every particle to x*.
 PetscErrorCode Simulation::predictStep() {
+  ScopedStage stage;
   PetscFunctionBeginUser;
+  PetscCall(stage.enter(Stage::Operators));
   PetscCall(budgetMark(-1));
   RigidStep body;
   if (motion_) {
@@ -223,23 +187,23 @@ PetscErrorCode Simulation::predictStep() {
 // After the correction: the ghosts' corrected state where something reads it, the divergence
 // a relaxation time carries to the next source, and the particle shift.
 PetscErrorCode Simulation::shiftStep() {
-  Stages *st;
   PetscFunctionBeginUser;
-  PetscCall(stages(&st));
   // The next prediction's viscous term and the momentum-exchange force read the ghosts'
   // corrected state, and so does the divergence a relaxation time carries to the next
   // source; without any of them, the ghosts are rebuilt before anything reads them.
   const bool shifting = p_.shift_coefficient > 0, carry = p_.residualCarry() > 0;
   const bool ghosts_read = p_.nu > 0 || exchangeForceWanted() || carry;
   if (ghosts_read || shifting)
-    PetscCall(inStage(st->halo, [&] { return halo_.refresh(s_, {&s_.x, &s_.y, &s_.u, &s_.v}); }));
+    PetscCall(halo_.refresh(s_, {&s_.x, &s_.y, &s_.u, &s_.v}));
   if (carry) PetscCall(rememberDivergenceLeft());
   if (shifting) {
-    PetscCall(PetscLogStagePush(st->operators));
-    const double largest = shiftParticles(s_, nb_, c_, global_row_, {p_.shift_coefficient, p_.shift_max, bool(p_.shift_velocity), p_.shift_scale == ShiftScale::Velocity ? p_.dt : 0.0, p_.shiftGainMax()}, work_a_, work_b_);
-    summary_.shift_max_observed = std::max(summary_.shift_max_observed, largest);
-    PetscCall(PetscLogStagePop());
-    if (ghosts_read) PetscCall(inStage(st->halo, [&] { return halo_.refresh(s_, {&s_.x, &s_.y}); }));
+    {
+      ScopedStage stage;
+      PetscCall(stage.enter(Stage::Operators));
+      const double largest = shiftParticles(s_, nb_, c_, global_row_, {p_.shift_coefficient, p_.shift_max, bool(p_.shift_velocity), p_.shift_scale == ShiftScale::Velocity ? p_.dt : 0.0, p_.shiftGainMax()}, work_a_, work_b_);
+      summary_.shift_max_observed = std::max(summary_.shift_max_observed, largest);
+    }
+    if (ghosts_read) PetscCall(halo_.refresh(s_, {&s_.x, &s_.y}));
   }
   PetscCall(budgetMark(kShift));
   PetscFunctionReturn(PETSC_SUCCESS);
@@ -248,18 +212,17 @@ PetscErrorCode Simulation::shiftStep() {
 // Collisions at the predicted positions, then n*, the free surface and the mixed source
 // (Lee et al. 2011): divergence of u* and deviation of n* from n0.
 PetscErrorCode Simulation::pressureSource() {
+  ScopedStage stage;
   PetscFunctionBeginUser;
+  PetscCall(stage.enter(Stage::Operators));
   double hits_force[2] = {0, 0};  // collisions, and the vertical force they put on the wedge
   PetscCall(budgetMark(-1));
   hits_force[0] = static_cast<double>(collide(s_, nb_, p_, hits_force[1]));
   PetscCall(budgetMark(kCollide));
   PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, hits_force, 2, MPI_DOUBLE, MPI_SUM, comm_));
   contact_fy_ = hits_force[1];
-  if (hits_force[0] > 0) {  // collisions moved owned particles: the ghosts must follow
-    Stages *st;
-    PetscCall(stages(&st));
-    PetscCall(inStage(st->halo, [&] { return halo_.refresh(s_, {&s_.x, &s_.y, &s_.u, &s_.v}); }));
-  }
+  // Collisions moved owned particles: the ghosts must follow.
+  if (hits_force[0] > 0) PetscCall(halo_.refresh(s_, {&s_.x, &s_.y, &s_.u, &s_.v}));
   numberDensity(s_, nb_, c_.re_n);
   detectSurface(s_, nb_, c_, {p_.surface_beta_low, p_.surface_beta, p_.surface_alpha});
   if (p_.scheme == Scheme::Consistent) {
@@ -292,7 +255,9 @@ PetscErrorCode Simulation::pressureSource() {
 // The unknowns, then the PPE: the MPS Laplacian of radius re_lap (paper), or the consistent
 // scheme's operator (projection.hpp).
 PetscErrorCode Simulation::assemblePressure() {
+  ScopedStage stage;
   PetscFunctionBeginUser;
+  PetscCall(stage.enter(Stage::Assembly));
   PetscCall(ppe_.numberUnknowns(s_, nb_, c_, global_row_));
   PetscCall(halo_.refresh(s_, global_row_));
   if (p_.scheme == Scheme::Paper) {
@@ -331,9 +296,7 @@ PetscErrorCode Simulation::consistentDivergence() {
     PetscFunctionReturn(PETSC_SUCCESS);
   }
   wallSlipVelocity(s_, nb_, c_.re_n, slip_u_, slip_v_);
-  Stages *st;
-  PetscCall(stages(&st));
-  PetscCall(inStage(st->halo, [&] { return halo_.refresh(s_, {&slip_u_, &slip_v_}); }));
+  PetscCall(halo_.refresh(s_, {&slip_u_, &slip_v_}));
   projectionDivergence(s_, proj_weights_, work_a_, WallVelocity::Slip, &slip_u_, &slip_v_);
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -341,7 +304,9 @@ PetscErrorCode Simulation::consistentDivergence() {
 // u = u* - dt/rho G P with the scheme's gradient: -pressure_gradient (paper), or the
 // consistent scheme's G.
 PetscErrorCode Simulation::correctVelocities() {
+  ScopedStage stage;
   PetscFunctionBeginUser;
+  PetscCall(stage.enter(Stage::Operators));
   PetscCall(budgetMark(-1));
   if (p_.scheme == Scheme::Paper) {
     correct(s_, nb_, c_, p_, work_a_, work_b_);
@@ -357,7 +322,9 @@ PetscErrorCode Simulation::correctVelocities() {
 // negative-pressure clamp.
 PetscErrorCode Simulation::solvePressure(PetscInt &iterations) {
   PressureSolveStats stats;
+  ScopedStage stage;
   PetscFunctionBeginUser;
+  PetscCall(stage.enter(Stage::Solve));
   {
     PetscErrorCode ierr = ppe_.solve(s_, stats);
     PetscCheck(ierr == 0, comm_, PETSC_ERR_NOT_CONVERGED,
@@ -407,7 +374,9 @@ PetscErrorCode Simulation::budgetMark(int phase) {
 // Loads on the wedge and the tank, one row of force.csv.
 PetscErrorCode Simulation::recordLoads(PetscInt iterations) {
   Loads loads;
+  ScopedStage stage;
   PetscFunctionBeginUser;
+  PetscCall(stage.enter(Stage::Output));
   PetscCall(computeLoads(comm_, s_, p_.tank_length, p_.dp, p_.rho, p_.gravity, plainWedge(p_) ? p_.deadrise : 0.0,
                          p_.heel, body_.x, body_.y, loads));
   body_load_ = {loads.fx, loads.fy + contact_fy_, loads.mz, loads.wetted_width};
@@ -472,11 +441,7 @@ PetscErrorCode Simulation::run() {
   PetscCall(PetscTime(&loop_start));
   while (step_ < nsteps_) {
     PetscCall(step());
-    if (snapshotDue()) {
-      Stages *st;
-      PetscCall(stages(&st));
-      PetscCall(inStage(st->output, [&] { return writeSnapshotNow(); }));
-    }
+    if (snapshotDue()) PetscCall(writeSnapshotNow());
     if (step_ % every == 0 || step_ == nsteps_) {
       PetscLogDouble now;
       PetscCall(PetscTime(&now));
