@@ -37,6 +37,7 @@ class BodyEntry : public SceneKind {
   PetscErrorCode makeMotion(MPI_Comm comm, const Params &p, std::unique_ptr<Motion> &motion) const override {
     return mpswedge::makeMotion(comm, p, motion);
   }
+  bool hasBody() const override { return true; }
   double coefficientSpeed(const Params &p) const override { return p.velocity; }
 };
 
@@ -72,6 +73,7 @@ class WedgeEntry : public BodyEntry {
 // Archimedes' at the level the water settles to.
 class ImmersedBody : public SceneKind {
  public:
+  bool hasBody() const override { return true; }
   PetscErrorCode describe(MPI_Comm comm, const Params &p) const override {
     return PetscPrintf(comm, "  immersed wedge at rest: deadrise %g deg, height %g m, %s placement, keel %g m below the water line\n",
                        p.deadrise, p.wedgeHeightValue(), placementName(p.placement), p.wedge_depth);

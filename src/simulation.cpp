@@ -409,8 +409,8 @@ PetscErrorCode Simulation::recordLoads(PetscInt iterations) {
   row[kPotential] = loads.potential;
   row[kPpeIterations] = double(iterations);
   const double undefined = std::numeric_limits<double>::quiet_NaN();
-  row[kFx] = p_.hasWedge() ? loads.fx : undefined;
-  row[kMz] = p_.hasWedge() ? loads.mz : undefined;
+  row[kFx] = scene_->hasBody() ? loads.fx : undefined;
+  row[kMz] = scene_->hasBody() ? loads.mz : undefined;
   row[kBodyX] = motion_ ? body_.x : undefined;
   row[kBodyY] = motion_ ? body_.y : undefined;
   row[kBodyVx] = motion_ ? body_.vx : undefined;

@@ -22,6 +22,8 @@ class SceneKind {
   virtual ~SceneKind() = default;
   // The scene's line(s) of the run's header.
   virtual PetscErrorCode describe(MPI_Comm comm, const Params &p) const = 0;
+  // Whether a body stands in the water, whose Fx and Mz the history records (NaN otherwise).
+  virtual bool hasBody() const { return false; }
   // The body's motion; none where no body moves.
   virtual PetscErrorCode makeMotion(MPI_Comm comm, const Params &p, std::unique_ptr<Motion> &motion) const;
   // V of the coefficient C = F / (rho V^3 t) in force.csv; 0 where C means nothing (C = 0).
