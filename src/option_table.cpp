@@ -5,7 +5,9 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
-#include <deque>
+#include <string>
+#include <type_traits>
+#include <utility>
 
 namespace mpswedge {
 
@@ -183,18 +185,17 @@ PetscErrorCode readOutputDir(PetscOptionItems *PetscOptionsObject, MPI_Comm, Par
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-// The ends that are other options' values.
-const Bound kTankLength = option(&Params::tank_length, "tank_length");
-const Bound kTankHeight = option(&Params::tank_height, "tank_height");
-const Bound kReDensity = option(&Params::re_density, "re_density");
-const Bound kReLaplacian = option(&Params::re_laplacian, "re_laplacian");
-const Bound kSurfaceAlpha = option(&Params::surface_alpha, "surface_alpha");
-const Bound kSurfaceBeta = option(&Params::surface_beta, "surface_beta");
-const Bound kWindowStart = option(&Params::window_start, "window_start");
-const Bound kWindowEnd = option(&Params::window_end, "window_end");
-
 std::vector<OptionRow> makeTable() {
   using P = Params;
+  // The ends that are other options' values (locals: built when the table is).
+  const Bound kTankLength = option(&Params::tank_length, "tank_length");
+  const Bound kTankHeight = option(&Params::tank_height, "tank_height");
+  const Bound kReDensity = option(&Params::re_density, "re_density");
+  const Bound kReLaplacian = option(&Params::re_laplacian, "re_laplacian");
+  const Bound kSurfaceAlpha = option(&Params::surface_alpha, "surface_alpha");
+  const Bound kSurfaceBeta = option(&Params::surface_beta, "surface_beta");
+  const Bound kWindowStart = option(&Params::window_start, "window_start");
+  const Bound kWindowEnd = option(&Params::window_end, "window_end");
   return {
       // The scene: tank, water, resolution, physics.
       custom("-case", readCase),
@@ -303,40 +304,37 @@ PetscErrorCode refuseNonLogical(MPI_Comm comm, const char *name) {
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-// A row's -help line: what it is, its range, its note. Kept for the process's life, as PETSc
-// may hold the text it is given.
-const char *helpLine(const OptionRow &r) {
-  static std::deque<std::string> lines;
+// A row's -help line: what it is, its range, its note.
+std::string helpLine(const OptionRow &r) {
   std::string h = r.help;
   if (r.range.any()) h += ", " + r.range.text();
   if (r.note) h += std::string("; ") + r.note;
-  lines.push_back(h);
-  return lines.back().c_str();
+  return h;
 }
 
 PetscErrorCode readRow(PetscOptionItems *PetscOptionsObject, MPI_Comm comm, const OptionRow &r, Params &p, OptionText &t) {
   PetscFunctionBeginUser;
   switch (r.kind) {
     case OptionRow::Real:
-      PetscCall(PetscOptionsReal(r.name, helpLine(r), "", p.*r.real, &(p.*r.real), NULL));
+      PetscCall(PetscOptionsReal(r.name, r.help_line.c_str(), "", p.*r.real, &(p.*r.real), NULL));
       break;
     case OptionRow::Int:
-      PetscCall(PetscOptionsInt(r.name, helpLine(r), "", p.*r.integer, &(p.*r.integer), NULL));
+      PetscCall(PetscOptionsInt(r.name, r.help_line.c_str(), "", p.*r.integer, &(p.*r.integer), NULL));
       break;
     case OptionRow::Logical:
       PetscCall(refuseNonLogical(comm, r.name));
-      PetscCall(PetscOptionsBool(r.name, helpLine(r), "", p.*r.logical, &(p.*r.logical), NULL));
+      PetscCall(PetscOptionsBool(r.name, r.help_line.c_str(), "", p.*r.logical, &(p.*r.logical), NULL));
       break;
     case OptionRow::Choice: {
       PetscEnum e = r.get(p);
-      PetscCall(PetscOptionsEnum(r.name, helpLine(r), "", r.list, e, &e, NULL));
+      PetscCall(PetscOptionsEnum(r.name, r.help_line.c_str(), "", r.list, e, &e, NULL));
       r.set(p, e);
       break;
     }
     case OptionRow::Path: {
       char buf[PETSC_MAX_PATH_LEN];
       std::snprintf(buf, sizeof(buf), "%s", (p.*r.path).c_str());
-      PetscCall(PetscOptionsString(r.name, helpLine(r), "", buf, buf, sizeof(buf), NULL));
+      PetscCall(PetscOptionsString(r.name, r.help_line.c_str(), "", buf, buf, sizeof(buf), NULL));
       p.*r.path = buf;
       break;
     }
@@ -350,7 +348,11 @@ PetscErrorCode readRow(PetscOptionItems *PetscOptionsObject, MPI_Comm comm, cons
 }  // namespace
 
 const std::vector<OptionRow> &optionTable() {
-  static const std::vector<OptionRow> table = makeTable();
+  static const std::vector<OptionRow> table = [] {
+    std::vector<OptionRow> rows = makeTable();
+    for (OptionRow &r : rows) r.help_line = helpLine(r);  // once: PETSc may keep the pointer
+    return rows;
+  }();
   return table;
 }
 
@@ -371,8 +373,9 @@ PetscErrorCode checkOptionRanges(MPI_Comm comm, const Params &p) {
       if ((r.range.lo.field || r.range.hi.field) != by_other) continue;
       const double v = r.kind == OptionRow::Real ? p.*r.real : double(p.*r.integer);
       const std::string note = r.note ? std::string(" (") + r.note + ")" : "";
-      // The value as typed (PETSc's %g writes 1 as "1."), so an Int option reads as one.
-      PetscCheck(r.range.holds(p, v), comm, PETSC_ERR_USER_INPUT, "%s %s: must be %s%s", r.name, number(v).c_str(),
+      // The value as typed (PETSc's %g writes 1 as "1."; an Int option in full).
+      const std::string value = r.kind == OptionRow::Int ? std::to_string((long long)(p.*r.integer)) : number(v);
+      PetscCheck(r.range.holds(p, v), comm, PETSC_ERR_USER_INPUT, "%s %s: must be %s%s", r.name, value.c_str(),
                  r.range.text(&p).c_str(), note.c_str());
     }
   PetscFunctionReturn(PETSC_SUCCESS);

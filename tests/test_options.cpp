@@ -1,6 +1,9 @@
 // The options' table (option_table.hpp): its ranges read and print as intended, the shipped
-// defaults and cases lie inside them, and every ranged option is refused just outside its
-// range by the table's own check, with a message naming the option, the value and the range.
+// defaults and cases lie inside them, and every end of every ranged option is enforced by
+// the table's own check, with a message naming the option, the value and the range. The
+// table is where the ranges are specified, so these tests check that a row's range is what
+// runs refuse, not which range a row should have; the one list kept here besides it is the
+// snapshot attributes every earlier file holds, a compatibility the table must keep.
 #include "mpswedge/option_table.hpp"
 #include "test_util.hpp"
 
@@ -19,15 +22,22 @@ PetscErrorCode keepMessage(MPI_Comm, int, const char *, const char *, PetscError
   if (g_message.empty() && mess) g_message = mess;
   return n;
 }
+// The handler for a scope: popped on every way out (a failed REQUIRE too).
+struct KeptMessages {
+  KeptMessages() { g_message.clear(), PetscPushErrorHandler(keepMessage, NULL); }
+  ~KeptMessages() { PetscPopErrorHandler(); }
+};
 // processOptions on opts: the first error message, "" when it passes.
-std::string refusal(const std::string &opts) {
+std::string refusal(const std::string &opts, Params *out = nullptr) {
   testutil::setOptions(opts);
-  g_message.clear();
   Params p;
-  REQUIRE(PetscPushErrorHandler(keepMessage, NULL) == 0);
-  const PetscErrorCode err = processOptions(PETSC_COMM_WORLD, p);
-  REQUIRE(PetscPopErrorHandler() == 0);
+  PetscErrorCode err;
+  {
+    KeptMessages keep;
+    err = processOptions(PETSC_COMM_WORLD, p);
+  }
   PetscOptionsClear(NULL);
+  if (out) *out = p;
   return err ? (g_message.empty() ? "error without a message" : g_message) : "";
 }
 }  // namespace
@@ -58,13 +68,20 @@ TEST_CASE("option ranges: open and closed ends, other options' values, 0 or a ra
   CHECK(!radius.holds(p, std::nan("")));  // a NaN is in no range
 }
 
-TEST_CASE("option table: unique names, defaults inside their ranges", "[options]") {
+TEST_CASE("option table: unique names and fields, defaults inside their ranges", "[options]") {
   std::set<std::string> names;
+  std::set<const void *> fields;  // two rows on one field: one of them reads the wrong one
   const Params defaults;
   for (const OptionRow &r : optionTable()) {
     INFO(r.name);
     CHECK(r.name[0] == '-');
     CHECK(names.insert(r.name).second);
+    const void *field = r.real ? (const void *)&(defaults.*r.real)
+                        : r.integer ? (const void *)&(defaults.*r.integer)
+                        : r.logical ? (const void *)&(defaults.*r.logical)
+                        : r.path ? (const void *)&(defaults.*r.path) : nullptr;
+    if (field) CHECK(fields.insert(field).second);
+    if (r.kind == OptionRow::Custom) CHECK(!r.range.any());  // a Custom row checks its own range
     if (!r.range.any()) continue;
     REQUIRE((r.kind == OptionRow::Real || r.kind == OptionRow::Int));
     const double v = r.kind == OptionRow::Real ? defaults.*r.real : double(defaults.*r.integer);
@@ -82,15 +99,36 @@ TEST_CASE("every case file passes the options' checks", "[options]") {
   }
 }
 
-// Every option with a constant end is given a value just outside it (at an open end, the end
-// itself) on the cases' wedge45: the run must stop with the table's message for that option.
+// Files of every earlier version hold these attributes, and a restart refuses a file without
+// one: a row that left this class would read such files as its default, one that joined it
+// would refuse every file written before.
+TEST_CASE("snapshots: the attributes every snapshot holds", "[options]") {
+  const std::set<std::string> first = {
+      "tank_length", "tank_height", "water_depth", "water_length", "dummy_layers", "dp", "dt", "t_end", "re_density",
+      "re_laplacian", "rho", "nu", "gravity", "velocity", "deadrise", "wedge_x", "ppe_gamma", "surface_alpha",
+      "surface_beta", "surface_beta_low", "clamp_negative_pressure", "collision_distance", "collision_restitution",
+      "shift_coefficient", "shift_max", "shift_velocity", "window_start", "window_end", "scene", "placement",
+      "wall_pressure", "pressure_gradient", "ppe_divergence", "shift_scale"};
+  std::set<std::string> rows;
+  for (const OptionRow &r : optionTable())
+    if (r.saved == Saved::First) rows.insert(r.name + 1);
+  CHECK(rows == first);
+}
+
+// Every end of every ranged option is given a value just outside it (at an open end, the end
+// itself; an end that is another option's value, at the case's value of it) on the cases'
+// wedge45: the run must stop with the table's message for that option (or, where two
+// options bound each other, the other's).
 TEST_CASE("each ranged option is refused just outside its range, by name", "[options]") {
+  Params base;
+  REQUIRE(refusal("-case wedge45", &base) == "");
   int tried = 0;
   for (const OptionRow &r : optionTable()) {
     for (const Bound *b : {&r.range.lo, &r.range.hi}) {
-      if (!b->set || b->field) continue;
-      const double step = r.kind == OptionRow::Int ? 1 : 0.5 * std::max(1e-3, std::fabs(b->value));
-      double v = b->open ? b->value : (b == &r.range.lo ? b->value - step : b->value + step);
+      if (!b->set) continue;
+      const double end = b->at(base);
+      const double step = r.kind == OptionRow::Int ? 1 : 0.5 * std::max(1e-3, std::fabs(end));
+      double v = b->open ? end : (b == &r.range.lo ? end - step : end + step);
       if (r.range.zero && v == 0) v = b == &r.range.lo ? -step : step;  // 0 is allowed: go past it
       char text[32];
       std::snprintf(text, sizeof(text), "%g", v);
@@ -99,9 +137,11 @@ TEST_CASE("each ranged option is refused just outside its range, by name", "[opt
       const std::string msg = refusal(opts);
       // Ends that are other options' values are printed with those values: then the prefix.
       const bool constant = !r.range.lo.field && !r.range.hi.field;
-      CHECK(msg.rfind(std::string(r.name) + " " + text + ": must be " + (constant ? r.range.text() : ""), 0) == 0);
+      const bool named = msg.rfind(std::string(r.name) + " " + text + ": must be " + (constant ? r.range.text() : ""), 0) == 0;
+      const bool by_other = b->field && msg.rfind(std::string("-") + b->field_name + " ", 0) == 0;
+      CHECK((named || by_other));
       ++tried;
     }
   }
-  CHECK(tried > 40);
+  CHECK(tried > 50);
 }

@@ -73,9 +73,10 @@ struct OptionRow {
   const char *const *list;  // Choice: the names, in PetscOptionsEnum's layout
   PetscEnum (*get)(const Params &);
   void (*set)(Params &, PetscEnum);
-  CustomRead read;   // Custom: reads it; `real`, if set, is the field it is saved from
+  CustomRead read;   // Custom: reads it (no range: it checks its own); `real`, if set, is the field it is saved from
   Saved saved;       // in snapshots, and since when
   const char *was;   // Later, Choice: what a file without it ran, when not today's default
+  std::string help_line;  // help, range and note: the text -help shows (made with the table)
 };
 
 // Every option of mpswedge, in -help order.
