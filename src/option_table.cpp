@@ -5,6 +5,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -312,13 +313,35 @@ std::string helpLine(const OptionRow &r) {
   return h;
 }
 
+// A number option's value, checked before PetscOptionsReal or Int reads it: PETSc's own
+// refusal ("Input string abc has no numeric value") names neither the option nor the case
+// file it came from, nor what is allowed.
+PetscErrorCode refuseNonNumber(MPI_Comm comm, const OptionRow &r) {
+  char value[256] = "";
+  PetscBool set = PETSC_FALSE;
+  PetscFunctionBeginUser;
+  PetscCall(PetscOptionsGetString(NULL, NULL, r.name, value, sizeof(value), &set));
+  if (!set) PetscFunctionReturn(PETSC_SUCCESS);
+  const bool integer = r.kind == OptionRow::Int;
+  char *end = nullptr;
+  if (integer) (void)std::strtoll(value, &end, 10);
+  else (void)std::strtod(value, &end);
+  const bool number = value[0] && end && *end == 0;
+  const std::string allowed = r.range.any() ? "; allowed: " + r.range.text() : "";
+  PetscCheck(number, comm, PETSC_ERR_USER_INPUT, "%s %s%s: not %s%s", r.name, value[0] ? value : "(no value)",
+             caseFileOrigin(r.name + 1).c_str(), integer ? "an integer" : "a number", allowed.c_str());
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 PetscErrorCode readRow(PetscOptionItems *PetscOptionsObject, MPI_Comm comm, const OptionRow &r, Params &p, OptionText &t) {
   PetscFunctionBeginUser;
   switch (r.kind) {
     case OptionRow::Real:
+      PetscCall(refuseNonNumber(comm, r));
       PetscCall(PetscOptionsReal(r.name, r.help_line.c_str(), "", p.*r.real, &(p.*r.real), NULL));
       break;
     case OptionRow::Int:
+      PetscCall(refuseNonNumber(comm, r));
       PetscCall(PetscOptionsInt(r.name, r.help_line.c_str(), "", p.*r.integer, &(p.*r.integer), NULL));
       break;
     case OptionRow::Logical:

@@ -184,6 +184,10 @@ mpswedge_bad_input(wedge_too_broad "-wedge_breadth 10\\.?: wider than the water 
 mpswedge_bad_input(wedge_too_tall "-wedge_height 2\\.? with -deadrise 45\\.?: the breadth .* allowed wedge_height < 1.5 m" -case wedge45 -wedge_height 2)
 mpswedge_bad_input(velocity_inf_in_case "-velocity inf \\(in case file .*velocity_inf.case:2\\): must be a finite number" -case ${CMAKE_CURRENT_SOURCE_DIR}/velocity_inf.case)
 mpswedge_bad_input(dp_nan "-dp nan: must be a finite number" -case wedge45 -dp nan)
+# A number that does not parse: PETSc's own refusal names neither the option nor what is allowed.
+mpswedge_bad_input(dp_not_number "-dp abc: not a number; allowed: > 0" -case wedge45 -dp abc)
+mpswedge_bad_input(int_not_integer "-dummy_layers 2.5: not an integer; allowed: in \\[2, 6\\]" -case wedge45 -dummy_layers 2.5)
+mpswedge_bad_input(dp_typo_in_case "-dp 0.0O5 \\(in case file .*dp_typo.case:2\\): not a number; allowed: > 0" -case ${CMAKE_CURRENT_SOURCE_DIR}/dp_typo.case)
 mpswedge_bad_input(rho_minus_inf "-rho -Inf: must be a finite number" -case wedge45 -rho -Inf)
 # A logical option's bad value names the option (PETSc's own message names neither it nor the case file).
 mpswedge_bad_input(logical_not_logical "-consistent_surface_blend maybe: not a logical value; allowed: true, false, yes, no, on, off, 1, 0" -case wedge45 -consistent_surface_blend maybe)
