@@ -333,6 +333,27 @@ PetscErrorCode refuseNonNumber(MPI_Comm comm, const OptionRow &r) {
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+// An enum option's value, checked before PetscOptionsEnum reads it, so that the refusal
+// names the case file line it came from too.
+PetscErrorCode refuseUnknownChoice(MPI_Comm comm, const OptionRow &r) {
+  char value[256] = "";
+  PetscBool set = PETSC_FALSE;
+  PetscFunctionBeginUser;
+  PetscCall(PetscOptionsGetString(NULL, NULL, r.name, value, sizeof(value), &set));
+  if (!set) PetscFunctionReturn(PETSC_SUCCESS);
+  std::string names;
+  bool known = false;
+  for (const char *const *v = r.list; v[2]; ++v) {  // the names, then enum name, prefix, NULL
+    names += std::string(names.empty() ? "" : ", ") + *v;
+    PetscBool same;
+    PetscCall(PetscStrcasecmp(*v, value, &same));  // as PETSc compares them
+    known = known || same;
+  }
+  PetscCheck(known, comm, PETSC_ERR_USER_INPUT, "%s %s%s: not one of the allowed: %s", r.name, value[0] ? value : "(no value)",
+             caseFileOrigin(r.name + 1).c_str(), names.c_str());
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 PetscErrorCode readRow(PetscOptionItems *PetscOptionsObject, MPI_Comm comm, const OptionRow &r, Params &p, OptionText &t) {
   PetscFunctionBeginUser;
   switch (r.kind) {
@@ -349,6 +370,7 @@ PetscErrorCode readRow(PetscOptionItems *PetscOptionsObject, MPI_Comm comm, cons
       PetscCall(PetscOptionsBool(r.name, r.help_line.c_str(), "", p.*r.logical, &(p.*r.logical), NULL));
       break;
     case OptionRow::Choice: {
+      PetscCall(refuseUnknownChoice(comm, r));
       PetscEnum e = r.get(p);
       PetscCall(PetscOptionsEnum(r.name, r.help_line.c_str(), "", r.list, e, &e, NULL));
       r.set(p, e);

@@ -191,8 +191,9 @@ mpswedge_bad_input(dp_typo_in_case "-dp 0.0O5 \\(in case file .*dp_typo.case:2\\
 mpswedge_bad_input(rho_minus_inf "-rho -Inf: must be a finite number" -case wedge45 -rho -Inf)
 # A logical option's bad value names the option (PETSc's own message names neither it nor the case file).
 mpswedge_bad_input(logical_not_logical "-consistent_surface_blend maybe: not a logical value; allowed: true, false, yes, no, on, off, 1, 0" -case wedge45 -consistent_surface_blend maybe)
-# An enumerated option's bad value: PETSc names the option and the allowed values.
-mpswedge_bad_input(wall_velocity_unknown "Unknown option bogus for -consistent_wall_velocity. Available options: rigid slip normal" -case wedge45 -consistent_wall_velocity bogus)
+# An enumerated option's bad value: the option, the case file line it came from, the allowed values.
+mpswedge_bad_input(wall_velocity_unknown "-consistent_wall_velocity bogus: not one of the allowed: rigid, slip, normal" -case wedge45 -consistent_wall_velocity bogus)
+mpswedge_bad_input(scheme_typo_in_case "-scheme exakt \\(in case file .*scheme_typo.case:2\\): not one of the allowed: paper, consistent" -case ${CMAKE_CURRENT_SOURCE_DIR}/scheme_typo.case)
 mpswedge_bad_input(case_directory "-case .*cases: a directory, not a case file; allowed: .*immersed60" -case ${CMAKE_SOURCE_DIR}/cases)
 mpswedge_bad_input(unknown_case_lists_all "-case nosuch: no such case file; allowed: a file path or one of: cylinder, dambreak, hydrostatic, immersed60, wedge30, wedge30_heel10, wedge30b, wedge45, wedge60, zhao1996" -case nosuch)
 # The body's motion: a negative mass, a table whose t does not increase, free fall without a mass.
