@@ -25,7 +25,6 @@ Simulation::~Simulation() = default;
 PetscErrorCode Simulation::setup() {
   ScopedStage stage;
   PetscBool help;
-  PetscMPIInt size;
   PetscFunctionBeginUser;
   PetscCall(stage.enter(Stage::Setup));
   PetscCall(PetscTime(&wall_start_));
@@ -43,21 +42,8 @@ PetscErrorCode Simulation::setup() {
   scene_ = makeSceneKind(p_);
   PetscCall(scene_->makeMotion(comm_, p_, motion_));  // an entering body's; none where nothing moves
   if (motion_) body_ = motion_->initial(p_.wedge_x, keelHeight(p_));
-  PetscCallMPI(MPI_Comm_size(comm_, &size));
 
-  c_ = latticeConstants(p_.dp, p_.re_density, p_.re_laplacian, p_.densityRadius());
-  {
-    ProjectionSettings ps;
-    ps.op = p_.consistent_operator;
-    ps.stabilisation = p_.consistent_stabilisation;
-    if (p_.consistent_surface_blend) ps.blend_low = p_.surface_beta_low, ps.blend_high = p_.surface_beta;
-    ps.blend_alpha = p_.surface_alpha, ps.blend_alpha_width = p_.asymmetryBlendWidth();
-    ps.rho = p_.rho, ps.gravity = p_.gravity;
-    proj_.configure(ps, c_);
-  }
-  if (p_.ppe_pmat_radius > 0 && p_.ppe_pmat_radius != p_.re_laplacian)
-    ppe_.setPreconditionerRadius(p_.dp, p_.re_density, p_.ppe_pmat_radius);
-  PetscCall(ppe_.setPreconditionerLag(p_.ppe_pc_lag));
+  PetscCall(configureOperators());
   // The cell grid over the scene (ids 0..N-1); then each rank takes the particles of its
   // cells, or its block of a snapshot's.
   PetscCall(layOutScene());
@@ -72,29 +58,62 @@ PetscErrorCode Simulation::setup() {
   if (attribution_.active()) PetscCall(attribution_.open(p_.output_dir + "/attribution.csv"));
   PetscCall(probes_.open(comm_, p_.output_dir, first_step_));
   if (p_.restart.empty()) {
-    PetscCall(takeOwnedParticles());
-    PetscCall(halo_.buildGhosts(s_));
-    PetscCall(searchNeighbours());
-    {
-      const PetscInt relax = p_.initial_relax;
-      for (PetscInt it = 0; it < relax; ++it) {
-        numberDensity(s_, nb_, c_.re_n);
-        detectSurface(s_, nb_, c_, {p_.surface_beta_low, p_.surface_beta, p_.surface_alpha});
-        std::vector<PetscInt> flag(s_.size(), 0);
-        for (std::size_t i = 0; i < s_.owned; ++i) flag[i] = s_.surface[i] ? -1 : 0;
-        PetscCall(halo_.refresh(s_, flag));
-        // The fixed form at its default strength, capped at 0.2 dp a step.
-        shiftParticles(s_, nb_, c_, flag, {Params::kShiftFixedDefault, 0.2, false, 0.0}, work_a_, work_b_);
-        PetscCall(exchange());
-        PetscCall(searchNeighbours());
-      }
-    }
-    numberDensity(s_, nb_, c_.re_n);
-    s_.rememberListPositions();
-    if (p_.output_interval > 0 || p_.output_interval_steps > 0) PetscCall(writeSnapshotNow());
+    PetscCall(startFromScene());
   } else {
     for (std::size_t k = 0; k < history_.rows(); ++k) PetscCall(force_log_.row(history_.csvRow(k)));  // so far
   }
+  PetscCall(printHeader());
+  summary_.memory_startup = peakResidentBytes();
+  summary_.memory_startup_shared = sharedResidentBytes();
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+// The lattice's constants, the consistent scheme's projection, the PPE's preconditioner.
+PetscErrorCode Simulation::configureOperators() {
+  PetscFunctionBeginUser;
+  c_ = latticeConstants(p_.dp, p_.re_density, p_.re_laplacian, p_.densityRadius());
+  ProjectionSettings ps;
+  ps.op = p_.consistent_operator;
+  ps.stabilisation = p_.consistent_stabilisation;
+  if (p_.consistent_surface_blend) ps.blend_low = p_.surface_beta_low, ps.blend_high = p_.surface_beta;
+  ps.blend_alpha = p_.surface_alpha, ps.blend_alpha_width = p_.asymmetryBlendWidth();
+  ps.rho = p_.rho, ps.gravity = p_.gravity;
+  proj_.configure(ps, c_);
+  if (p_.ppe_pmat_radius > 0 && p_.ppe_pmat_radius != p_.re_laplacian)
+    ppe_.setPreconditionerRadius(p_.dp, p_.re_density, p_.ppe_pmat_radius);
+  PetscCall(ppe_.setPreconditionerLag(p_.ppe_pc_lag));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+// t = 0: this rank's particles of the scene, their ghosts and neighbours, the -initial_relax
+// shifting of a disordered start, and the first snapshot.
+PetscErrorCode Simulation::startFromScene() {
+  PetscFunctionBeginUser;
+  PetscCall(takeOwnedParticles());
+  PetscCall(halo_.buildGhosts(s_));
+  PetscCall(searchNeighbours());
+  for (PetscInt it = 0; it < p_.initial_relax; ++it) {
+    numberDensity(s_, nb_, c_.re_n);
+    detectSurface(s_, nb_, c_, {p_.surface_beta_low, p_.surface_beta, p_.surface_alpha});
+    std::vector<PetscInt> flag(s_.size(), 0);
+    for (std::size_t i = 0; i < s_.owned; ++i) flag[i] = s_.surface[i] ? -1 : 0;
+    PetscCall(halo_.refresh(s_, flag));
+    // The fixed form at its default strength, capped at 0.2 dp a step.
+    shiftParticles(s_, nb_, c_, flag, {Params::kShiftFixedDefault, 0.2, false, 0.0}, work_a_, work_b_);
+    PetscCall(exchange());
+    PetscCall(searchNeighbours());
+  }
+  numberDensity(s_, nb_, c_.re_n);
+  s_.rememberListPositions();
+  if (p_.output_interval > 0 || p_.output_interval_steps > 0) PetscCall(writeSnapshotNow());
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+// The run's header: the case, its size and step, and what the options set by themselves.
+PetscErrorCode Simulation::printHeader() {
+  PetscMPIInt size;
+  PetscFunctionBeginUser;
+  PetscCallMPI(MPI_Comm_size(comm_, &size));
   PetscCall(PetscPrintf(comm_,
                         "mpswedge: case %s (%s), %ld particles on %d ranks, dp %g m, dt %g s, %d steps to t = %g s\n"
                         "  n0 %.6f, lambda/dp^2 %.6f, |F|0 %.6f\n",
@@ -107,8 +126,6 @@ PetscErrorCode Simulation::setup() {
     PetscCall(PetscPrintf(comm_, "  relaxation time %g s: the case's step at this dp and velocity, above dt (give "
                           "-consistent_relaxation_time 0 for one step)\n", p_.consistent_relaxation_time));
   PetscCall(scene_->describe(comm_, p_));
-  summary_.memory_startup = peakResidentBytes();
-  summary_.memory_startup_shared = sharedResidentBytes();
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 

@@ -57,7 +57,10 @@ class Simulation {
   bool exchangeForceWanted() const {
     return p_.hasWedge() && p_.pressure_gradient == GradientForm::Sum;
   }
+  PetscErrorCode configureOperators();  // lattice constants, projection, preconditioner
   PetscErrorCode layOutScene();         // the scene's extent and count: the cell grid (scene.hpp)
+  PetscErrorCode startFromScene();      // t = 0: particles, ghosts, neighbours, a relaxed start
+  PetscErrorCode printHeader();
   PetscErrorCode takeOwnedParticles();  // the first partition, and this rank's particles of the scene
   PetscErrorCode restartFrom();    // -restart: the particles and state of a snapshot
   PetscErrorCode resumeSeries();   // after a restart: the folder's snapshots up to it, re-indexed
