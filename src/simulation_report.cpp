@@ -102,10 +102,8 @@ PetscErrorCode Simulation::writeParticlesCsv() {
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-PetscErrorCode Simulation::writeSummary() {
-  PetscMPIInt size;
-  PetscFunctionBeginUser;
-  PetscCallMPI(MPI_Comm_size(comm_, &size));
+// summary.json: the run, its resources, and what its scene measures.
+JsonObject Simulation::summaryJson(int size) const {
   JsonObject j;
   j.add("case", p_.case_name);
   j.add("options", runOptions());  // what makes this run: the same command again may replace it
@@ -166,12 +164,18 @@ PetscErrorCode Simulation::writeSummary() {
   j.add("ppe_pc_lag", (long)p_.ppe_pc_lag);
   j.add("ppe_pc_builds", ppe_.preconditionerBuilds());  // in this run (a restart counts from 0)
   scene_->report(p_, summary_, j);
-  const double p_expected = scene_->bottomPressureExpected(p_, summary_);
   j.add("bottom_pressure", summary_.bottom_pressure);
-  j.add("bottom_pressure_hydrostatic", p_expected);
+  j.add("bottom_pressure_hydrostatic", scene_->bottomPressureExpected(p_, summary_));
   j.add("front", summary_.front);
-  PetscCall(writeFileAtomic(comm_, p_.output_dir + "/summary.json", j.str()));
+  return j;
+}
 
+PetscErrorCode Simulation::writeSummary() {
+  PetscMPIInt size;
+  PetscFunctionBeginUser;
+  PetscCallMPI(MPI_Comm_size(comm_, &size));
+  PetscCall(writeFileAtomic(comm_, p_.output_dir + "/summary.json", summaryJson(size).str()));
+  const double p_expected = scene_->bottomPressureExpected(p_, summary_);
   {
     const long n = std::max(1L, summary_.steps_this_run);
     char resumed[96] = "";

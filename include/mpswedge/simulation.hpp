@@ -61,6 +61,7 @@ class Simulation {
   PetscErrorCode layOutScene();         // the scene's extent and count: the cell grid (scene.hpp)
   PetscErrorCode startFromScene();      // t = 0: particles, ghosts, neighbours, a relaxed start
   PetscErrorCode printHeader();
+  JsonObject summaryJson(int ranks) const;
   PetscErrorCode takeOwnedParticles();  // the first partition, and this rank's particles of the scene
   PetscErrorCode restartFrom();    // -restart: the particles and state of a snapshot
   PetscErrorCode resumeSeries();   // after a restart: the folder's snapshots up to it, re-indexed
