@@ -210,6 +210,7 @@ std::vector<OptionRow> makeTable() {
       saved(Saved::First, custom("-dt", readDt, &P::dt)),
       saved(Saved::First, custom("-t_end", readTEnd, &P::t_end)),
       real("-initial_jitter", &P::initial_jitter, "random displacement of the water particles at t = 0 (units of dp)", in(0, 0.25)),
+      integer("-initial_jitter_seed", &P::initial_jitter_seed, "which realisation of -initial_jitter: each seed displaces every particle differently, for an ensemble of starts", in(0, 1000000)),
       saved(Saved::Later, integer("-initial_relax", &P::initial_relax, "shifting iterations that relax the water particles at t = 0 to a uniform arrangement", in(0, 10000), "0: none")),
       saved(Saved::First, real("-re_density", &P::re_density, "kernel radius for number density and gradient (units of dp)", in(1.5, 4))),
       saved(Saved::First, real("-re_laplacian", &P::re_laplacian, "kernel radius for the Laplacian (units of dp)", in(kReDensity, 6))),

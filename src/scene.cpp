@@ -99,7 +99,9 @@ void emitWater(const Params &p, Emitter &emit) {
           outlineClearance(o, x, y) < 0.5 * p.dp - kEps)
         continue;
       const std::int64_t id = emit.id();
-      emit(Kind::Fluid, Body::None, x + a * hashNoise(id, 1), y + a * hashNoise(id, 2));
+      // Two streams per seed; seed 0 is streams 1 and 2.
+      const int sx = 1 + 2 * static_cast<int>(p.initial_jitter_seed), sy = sx + 1;
+      emit(Kind::Fluid, Body::None, x + a * hashNoise(id, sx), y + a * hashNoise(id, sy));
     }
 }
 

@@ -139,6 +139,42 @@ TEST_CASE("lattice wedge: background-lattice points in the band below the outlin
   CHECK(ymin - (p.water_depth - 0.5 * p.dp) >= p.dp - 1e-12);
 }
 
+// -initial_jitter moves each water particle by up to a dp in x and y; -initial_jitter_seed
+// picks another realisation of it: every particle moved, within the same bound, the same
+// particles in the same order, and seed 0 the start without the option.
+TEST_CASE("jitter seeds: other displacements within the same bound", "[scene]") {
+  Params p;
+  p.scene = SceneType::Hydrostatic;
+  p.tank_length = 0.4, p.tank_height = 0.4, p.water_depth = 0.2, p.water_length = 0.4, p.dp = 0.02;
+  p.initial_jitter = 0.2;
+  const double a = p.initial_jitter * p.dp;
+  std::vector<ParticleStore> starts;
+  for (PetscInt seed : {0, 1, 2}) {
+    p.initial_jitter_seed = seed;
+    starts.emplace_back();
+    buildScene(p, starts.back());
+  }
+  const ParticleStore &s0 = starts[0];
+  for (std::size_t k = 1; k < starts.size(); ++k) {
+    const ParticleStore &s = starts[k];
+    REQUIRE(s.size() == s0.size());
+    std::size_t fluid = 0, moved = 0;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      REQUIRE(s.id[i] == s0.id[i]);
+      if (!s.isFluid(i)) continue;
+      ++fluid;
+      // The lattice point both started from, (i + 1/2) dp in each direction: a displacement
+      // below dp/2 leaves x in [i dp, (i + 1) dp).
+      const double lx = (std::floor(s0.x[i] / p.dp) + 0.5) * p.dp, ly = (std::floor(s0.y[i] / p.dp) + 0.5) * p.dp;
+      CHECK(std::fabs(s.x[i] - lx) <= a * (1 + 1e-12));
+      CHECK(std::fabs(s.y[i] - ly) <= a * (1 + 1e-12));
+      moved += s.x[i] != s0.x[i] && s.y[i] != s0.y[i];
+    }
+    CHECK(fluid == 20 * 10);
+    CHECK(moved == fluid);
+  }
+}
+
 // A case file's dt goes with its dp: -dp alone keeps the case's dt/dp; -dt wins; the case's
 // own dp keeps its dt.
 TEST_CASE("case time step follows -dp unless -dt is given", "[scene]") {

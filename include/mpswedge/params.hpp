@@ -76,6 +76,7 @@ struct Params {
   std::pair<double, double> dt_scaled_from{0, 0};
   double re_density = 2.1, re_laplacian = 4.0;  // in units of dp
   double initial_jitter = 0;  // random displacement of the water particles at t = 0, units of dp
+  PetscInt initial_jitter_seed = 0;  // which realisation of that displacement
   // Shifting iterations at t = 0 that relax the (jittered) water to a uniform, disordered
   // arrangement before the first step (docs/method.md, "A disordered start"); 0: none.
   PetscInt initial_relax = 0;
