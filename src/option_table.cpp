@@ -76,7 +76,11 @@ std::string number(double v) {
   return buf;
 }
 std::string endText(const Bound &b, const Params *p) {
-  if (!b.field) return number(b.value);
+  if (!b.field) {  // a typed constant: in full (1000000, not 1e+06)
+    char buf[32];
+    std::snprintf(buf, sizeof(buf), "%.10g", b.value);
+    return buf;
+  }
   return p ? std::string(b.field_name) + " = " + number(p->*b.field) : b.field_name;
 }
 }  // namespace
