@@ -131,7 +131,8 @@ TEST_CASE("each ranged option is refused just outside its range, by name", "[opt
       double v = b->open ? end : (b == &r.range.lo ? end - step : end + step);
       if (r.range.zero && v == 0) v = b == &r.range.lo ? -step : step;  // 0 is allowed: go past it
       char text[32];
-      std::snprintf(text, sizeof(text), "%g", v);
+      if (r.kind == OptionRow::Int) std::snprintf(text, sizeof(text), "%lld", (long long)v);
+      else std::snprintf(text, sizeof(text), "%g", v);
       const std::string opts = std::string("-case wedge45 ") + r.name + " " + text;
       INFO(opts);
       const std::string msg = refusal(opts);
