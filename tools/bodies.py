@@ -11,6 +11,8 @@
 
 Runs mpswedge (or reuses the runs in --out with --no-run) and prints Markdown tables.
   /usr/bin/python3 tools/bodies.py zhao --dp 0.005 --out out/bodies
+  /usr/bin/python3 tools/bodies.py cylinder --gravity-off --options "-initial_jitter 0.2" --seeds 0 1 2 3
+      (one run per -initial_jitter_seed: the realisations' mean Cs and spread)
 """
 import argparse
 import csv
@@ -138,8 +140,38 @@ def wienke_oumeraci(s_over_r):
     return None
 
 
+CYLINDER_PENETRATIONS = (0.1, 0.15, 0.2, 0.25, 0.3, 0.35, 0.4, 0.45, 0.5)
+
+
+def cylinder_cs(rs, h, half, R=0.1, V=1.0):
+    """Cs averaged over h +- half of penetration (units of R)."""
+    return window_mean(rs, "Fy", (h - half) * R / V, (h + half) * R / V) / (1000 * V * V * R)
+
+
+def cylinder_seeds(args, g):
+    """One run per -initial_jitter_seed (a disordered start needs -initial_jitter in --options):
+    the realisations' mean Cs, their s.d. and the range of their ratios to Campbell & Weynberg."""
+    runs = {}
+    for seed in args.seeds:
+        out = run(args, f"cylinder-{args.scheme}-g{g}-s{seed}", ["-case", "cylinder", "-scheme", args.scheme, "-gravity", g,
+                                                                "-initial_jitter_seed", str(seed)])
+        runs[seed] = rows(out)
+    print(f"Cylinder R 0.1 m at 1 m/s, dp {args.dp}, gravity {g}, -scheme {args.scheme}, options '{args.options}', "
+          f"seeds {' '.join(map(str, args.seeds))}: Cs = Fy/(rho V^2 R), mean over +-0.025 R of penetration\n")
+    print("| V t / R | Cs of each seed | mean | s.d. | Campbell & Weynberg | mean / C&W | range of the ratios |\n"
+          "|---|---|---|---|---|---|---|")
+    for h in CYLINDER_PENETRATIONS:
+        cs = [cylinder_cs(runs[seed], h, 0.025) for seed in args.seeds]
+        cw = campbell_weynberg(h)
+        mean, sd = statistics.fmean(cs), statistics.stdev(cs) if len(cs) > 1 else float("nan")
+        print(f"| {h:.2f} | {' '.join(f'{c:.2f}' for c in cs)} | {mean:.2f} | {sd:.2f} | {cw:.2f} | {mean / cw:.2f} | "
+              f"{min(cs) / cw:.2f}-{max(cs) / cw:.2f} |")
+
+
 def cylinder(args):
     g = "0" if args.gravity_off else "9.81"
+    if args.seeds:
+        return cylinder_seeds(args, g)
     out = run(args, f"cylinder-{args.scheme}-g{g}", ["-case", "cylinder", "-scheme", args.scheme, "-gravity", g])
     rs = rows(out)
     R, V = 0.1, 1.0
@@ -147,10 +179,10 @@ def cylinder(args):
           "+-0.025 R of penetration\n")
     print("| V t / R | mpswedge | Campbell & Weynberg | ratio | Wienke & Oumeraci | ratio | von Karman | Wagner |\n"
           "|---|---|---|---|---|---|---|---|")
-    def mean_cs(h, half):  # Cs averaged over h +- half of penetration (units of R)
-        return window_mean(rs, "Fy", (h - half) * R / V, (h + half) * R / V) / (1000 * V * V * R)
+    def mean_cs(h, half):
+        return cylinder_cs(rs, h, half, R, V)
 
-    for h in (0.1, 0.15, 0.2, 0.25, 0.3, 0.35, 0.4, 0.45, 0.5):
+    for h in CYLINDER_PENETRATIONS:
         cs = mean_cs(h, 0.025)
         cw, wo = campbell_weynberg(h), wienke_oumeraci(h)
         wo_cells = f"{wo:.2f} | {cs / wo:.2f}" if wo else "- | -"
@@ -184,6 +216,8 @@ def main():
     ap.add_argument("--options", default="", help="more mpswedge options for every run (e.g. '-consistent_wall_velocity normal'); name --out after them")
     ap.add_argument("--gravity-off", action="store_true", help="cylinder: the slamming part alone")
     ap.add_argument("--fine", action="store_true", help="cylinder: also the means over +-0.005 R, every 0.01 R")
+    ap.add_argument("--seeds", type=int, nargs="+", default=None,
+                    help="cylinder: one run per -initial_jitter_seed, their mean and spread (give -initial_jitter in --options)")
     ap.add_argument("--out", default="out/bodies")
     ap.add_argument("--exe", default=os.path.join(ROOT, "build", "mpswedge"))
     ap.add_argument("--no-run", action="store_true", help="read the runs already in --out")
