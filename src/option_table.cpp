@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <strings.h>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -144,6 +145,48 @@ OptionRow saved(Saved since, OptionRow r, const char *was = nullptr) {
   return r;
 }
 
+// What is wrong with the text given for an option, "" when PETSc reads it as intended; each
+// says what is allowed. PETSc's own refusals ("Input string abc has no numeric value",
+// "Unknown logical value") name neither the option nor the case file line it came from.
+std::string logicalComplaint(const char *v) {
+  std::string t;
+  for (const char *c = v; *c; ++c) t += static_cast<char>(std::tolower(static_cast<unsigned char>(*c)));
+  const bool logical = t.empty() || t == "1" || t == "0" || t == "true" || t == "false" || t == "yes" || t == "no" ||
+                       t == "on" || t == "off";  // as PETSc's PetscOptionsStringToBool; none: true
+  return logical ? "" : "not a logical value; allowed: true, false, yes, no, on, off, 1, 0";
+}
+std::string numberComplaint(const char *v, bool integer, const std::string &allowed) {
+  char *end = nullptr;
+  if (integer) (void)std::strtoll(v, &end, 10);
+  else (void)std::strtod(v, &end);
+  if (v[0] && end && *end == 0) return "";
+  return std::string(integer ? "not an integer" : "not a number") + (allowed.empty() ? "" : "; allowed: " + allowed);
+}
+std::string choiceComplaint(const char *v, const char *const *list) {
+  std::string names;
+  bool known = false;
+  for (const char *const *n = list; n[2]; ++n) {  // the names, then enum name, prefix, NULL
+    names += std::string(names.empty() ? "" : ", ") + *n;
+    known = known || strcasecmp(*n, v) == 0;  // as PETSc compares them
+  }
+  return known ? "" : "not one of the allowed: " + names;
+}
+
+// Refuses the text given for the option `name` (if any) when complaint(text) is not empty,
+// naming the option, the text and the case file line it came from; before PETSc reads it.
+template <class Complaint>
+PetscErrorCode refuseUnreadable(MPI_Comm comm, const char *name, Complaint complaint) {
+  char value[256] = "";
+  PetscBool set = PETSC_FALSE;
+  PetscFunctionBeginUser;
+  PetscCall(PetscOptionsGetString(NULL, NULL, name, value, sizeof(value), &set));
+  if (!set) PetscFunctionReturn(PETSC_SUCCESS);
+  const std::string what = complaint(value);
+  PetscCheck(what.empty(), comm, PETSC_ERR_USER_INPUT, "%s %s%s: %s", name, value[0] ? value : "(no value)",
+             caseFileOrigin(name + 1).c_str(), what.c_str());
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 PetscErrorCode readCase(PetscOptionItems *PetscOptionsObject, MPI_Comm, Params &, OptionText &t) {
   const std::string help = "case: a name in cases/ (" + availableCases() + ") or a path to a case file";
   PetscFunctionBeginUser;
@@ -166,8 +209,10 @@ PetscErrorCode readTEnd(PetscOptionItems *PetscOptionsObject, MPI_Comm, Params &
 }
 
 // Its range is 0 or >= dt, known only once dt auto is resolved (checkSchemeOptions).
-PetscErrorCode readRelaxationTime(PetscOptionItems *PetscOptionsObject, MPI_Comm, Params &p, OptionText &t) {
+PetscErrorCode readRelaxationTime(PetscOptionItems *PetscOptionsObject, MPI_Comm comm, Params &p, OptionText &t) {
   PetscFunctionBeginUser;
+  PetscCall(refuseUnreadable(comm, "-consistent_relaxation_time",
+                             [](const char *v) { return numberComplaint(v, false, "0 (one step) or >= dt"); }));
   PetscCall(PetscOptionsReal("-consistent_relaxation_time", "-scheme consistent: time (s) over which the source removes the divergence the last correction left and the density deviation, >= dt; 0: one step (the divergence made in a step is always removed at once); not given: the case's step at this dp and velocity when -dt is below it, else one step", "", p.consistent_relaxation_time, &p.consistent_relaxation_time, &t.relaxation_given));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -175,9 +220,12 @@ PetscErrorCode readRelaxationTime(PetscOptionItems *PetscOptionsObject, MPI_Comm
 // Without -shift_coefficient the form chosen sets A, so -shift_scale fixed alone is the fixed
 // form at its own default; -help then shows the default of that form. Its range depends on
 // the form (checkRanges).
-PetscErrorCode readShiftCoefficient(PetscOptionItems *PetscOptionsObject, MPI_Comm, Params &p, OptionText &) {
+PetscErrorCode readShiftCoefficient(PetscOptionItems *PetscOptionsObject, MPI_Comm comm, Params &p, OptionText &) {
   PetscBool given;
   PetscFunctionBeginUser;
+  PetscCall(refuseUnreadable(comm, "-shift_coefficient", [](const char *v) {
+    return numberComplaint(v, false, "in [0, 1] with -shift_scale fixed, in [0, 10] with velocity");
+  }));
   PetscCall(PetscOptionsHasName(NULL, NULL, "-shift_coefficient", &given));
   if (!given) p.shift_coefficient = p.shift_scale == ShiftScale::Fixed ? Params::kShiftFixedDefault : Params::kShiftVelocityDefault;
   PetscCall(PetscOptionsReal("-shift_coefficient", "particle shifting: A in dr = -A dp^2 grad C (-shift_scale fixed; default 0.2), in [0, 1], or in dr = -A dp |u| dt grad C (velocity; default 5), in [0, 10]; 0: off", "", p.shift_coefficient, &p.shift_coefficient, NULL));
@@ -293,23 +341,6 @@ std::vector<OptionRow> makeTable() {
   };
 }
 
-// A logical option's value, checked before PetscOptionsBool reads it: PETSc's own refusal
-// ("Unknown logical value") names neither the option nor the case file it came from.
-PetscErrorCode refuseNonLogical(MPI_Comm comm, const char *name) {
-  char value[256] = "";
-  PetscBool set = PETSC_FALSE;
-  PetscFunctionBeginUser;
-  PetscCall(PetscOptionsGetString(NULL, NULL, name, value, sizeof(value), &set));
-  std::string t;
-  for (const char *c = value; *c; ++c) t += static_cast<char>(std::tolower(static_cast<unsigned char>(*c)));
-  const bool logical = t.empty() || t == "1" || t == "0" || t == "true" || t == "false" || t == "yes" || t == "no" ||
-                       t == "on" || t == "off";  // as PETSc's PetscOptionsStringToBool; none: true
-  PetscCheck(!set || logical, comm, PETSC_ERR_USER_INPUT,
-             "%s %s%s: not a logical value; allowed: true, false, yes, no, on, off, 1, 0", name, value,
-             caseFileOrigin(name + 1).c_str());
-  PetscFunctionReturn(PETSC_SUCCESS);
-}
-
 // A row's -help line: what it is, its range, its note.
 std::string helpLine(const OptionRow &r) {
   std::string h = r.help;
@@ -318,64 +349,24 @@ std::string helpLine(const OptionRow &r) {
   return h;
 }
 
-// A number option's value, checked before PetscOptionsReal or Int reads it: PETSc's own
-// refusal ("Input string abc has no numeric value") names neither the option nor the case
-// file it came from, nor what is allowed.
-PetscErrorCode refuseNonNumber(MPI_Comm comm, const OptionRow &r) {
-  char value[256] = "";
-  PetscBool set = PETSC_FALSE;
-  PetscFunctionBeginUser;
-  PetscCall(PetscOptionsGetString(NULL, NULL, r.name, value, sizeof(value), &set));
-  if (!set) PetscFunctionReturn(PETSC_SUCCESS);
-  const bool integer = r.kind == OptionRow::Int;
-  char *end = nullptr;
-  if (integer) (void)std::strtoll(value, &end, 10);
-  else (void)std::strtod(value, &end);
-  const bool number = value[0] && end && *end == 0;
-  const std::string allowed = r.range.any() ? "; allowed: " + r.range.text() : "";
-  PetscCheck(number, comm, PETSC_ERR_USER_INPUT, "%s %s%s: not %s%s", r.name, value[0] ? value : "(no value)",
-             caseFileOrigin(r.name + 1).c_str(), integer ? "an integer" : "a number", allowed.c_str());
-  PetscFunctionReturn(PETSC_SUCCESS);
-}
-
-// An enum option's value, checked before PetscOptionsEnum reads it, so that the refusal
-// names the case file line it came from too.
-PetscErrorCode refuseUnknownChoice(MPI_Comm comm, const OptionRow &r) {
-  char value[256] = "";
-  PetscBool set = PETSC_FALSE;
-  PetscFunctionBeginUser;
-  PetscCall(PetscOptionsGetString(NULL, NULL, r.name, value, sizeof(value), &set));
-  if (!set) PetscFunctionReturn(PETSC_SUCCESS);
-  std::string names;
-  bool known = false;
-  for (const char *const *v = r.list; v[2]; ++v) {  // the names, then enum name, prefix, NULL
-    names += std::string(names.empty() ? "" : ", ") + *v;
-    PetscBool same;
-    PetscCall(PetscStrcasecmp(*v, value, &same));  // as PETSc compares them
-    known = known || same;
-  }
-  PetscCheck(known, comm, PETSC_ERR_USER_INPUT, "%s %s%s: not one of the allowed: %s", r.name, value[0] ? value : "(no value)",
-             caseFileOrigin(r.name + 1).c_str(), names.c_str());
-  PetscFunctionReturn(PETSC_SUCCESS);
-}
-
 PetscErrorCode readRow(PetscOptionItems *PetscOptionsObject, MPI_Comm comm, const OptionRow &r, Params &p, OptionText &t) {
   PetscFunctionBeginUser;
   switch (r.kind) {
     case OptionRow::Real:
-      PetscCall(refuseNonNumber(comm, r));
-      PetscCall(PetscOptionsReal(r.name, r.help_line.c_str(), "", p.*r.real, &(p.*r.real), NULL));
+    case OptionRow::Int: {
+      const std::string allowed = r.range.any() ? r.range.text() : "";
+      const bool integer = r.kind == OptionRow::Int;
+      PetscCall(refuseUnreadable(comm, r.name, [&](const char *v) { return numberComplaint(v, integer, allowed); }));
+      if (integer) PetscCall(PetscOptionsInt(r.name, r.help_line.c_str(), "", p.*r.integer, &(p.*r.integer), NULL));
+      else PetscCall(PetscOptionsReal(r.name, r.help_line.c_str(), "", p.*r.real, &(p.*r.real), NULL));
       break;
-    case OptionRow::Int:
-      PetscCall(refuseNonNumber(comm, r));
-      PetscCall(PetscOptionsInt(r.name, r.help_line.c_str(), "", p.*r.integer, &(p.*r.integer), NULL));
-      break;
+    }
     case OptionRow::Logical:
-      PetscCall(refuseNonLogical(comm, r.name));
+      PetscCall(refuseUnreadable(comm, r.name, logicalComplaint));
       PetscCall(PetscOptionsBool(r.name, r.help_line.c_str(), "", p.*r.logical, &(p.*r.logical), NULL));
       break;
     case OptionRow::Choice: {
-      PetscCall(refuseUnknownChoice(comm, r));
+      PetscCall(refuseUnreadable(comm, r.name, [&](const char *v) { return choiceComplaint(v, r.list); }));
       PetscEnum e = r.get(p);
       PetscCall(PetscOptionsEnum(r.name, r.help_line.c_str(), "", r.list, e, &e, NULL));
       r.set(p, e);
