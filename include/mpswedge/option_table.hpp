@@ -75,7 +75,7 @@ struct OptionRow {
   void (*set)(Params &, PetscEnum);
   CustomRead read;   // Custom: reads it (no range: it checks its own); `real`, if set, is the field it is saved from
   Saved saved;       // in snapshots, and since when
-  const char *was;   // Later, Choice: what a file without it ran, when not today's default
+  const char *was;   // Later, Choice: what a file without it ran, when not the current default
   std::string help_line;  // help, range and note: the text -help shows (made with the table)
 };
 
